@@ -99,7 +99,11 @@ def calibrate(body, family, elements, period, q, loves, tau, fixes, method, spre
         emit(fmt, data=r.to_dict(), headers=[], rows=[])
         return
     sd = r.standard_deviations
-    rows = [[k, v, sd.get(k, "fixed")] + (list(r.spread[k]) if spread else []) for k, v in r.parameters.items()]
+    rows = [
+        [k, v, "fixed" if k not in sd else ("no sigma" if sd[k] is None else sd[k])]
+        + (list(r.spread[k]) if spread else [])
+        for k, v in r.parameters.items()
+    ]
     click.echo(f"{b.name}: {family} fitted by method {method} ({'exact' if r.exact else 'best fit'})")
     click.echo(
         render_table(

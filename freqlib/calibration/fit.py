@@ -31,7 +31,7 @@ from typing import NotRequired, TypedDict
 import numpy as np
 
 from freqlib.bodies import derived
-from freqlib.bodies.records import Body
+from freqlib.bodies.records import Body, require_body
 from freqlib.catalogue.rheologyfile import rheology_toml
 from freqlib.foundation.errors import ConvergenceError, ParameterError
 from freqlib.foundation.parsing import half_unit_of_last_digit
@@ -254,7 +254,7 @@ class ObservableRow(TypedDict):
 
 class Covariance(TypedDict):
     parameters: list[str]
-    matrix: list[list[float]]
+    matrix: list[list[float]] | None  #: None unless every observable carries its sigma
 
 
 class CalibrationDict(TypedDict):
@@ -278,7 +278,7 @@ class CalibrationResult(Result):
     parameters: dict[str, float]  #: nondimensional, free and fixed
     free: list[str]
     observables: list[dict]  #: target, fitted (method), formula, eigen, residual
-    covariance: np.ndarray  #: of the free nondimensional parameters
+    covariance: np.ndarray | None  #: of the free nondimensional parameters; None unless every observable has its sigma
     exact: bool  #: residuals below 1e-10 relative
     method: str
     cost: float
@@ -286,8 +286,13 @@ class CalibrationResult(Result):
     spread: dict | None = None  #: name -> (min, max) of :func:`rounding_spread`, when computed
 
     @property
-    def standard_deviations(self) -> dict[str, float]:
-        """Standard deviation of each free parameter: the square root of the covariance's diagonal."""
+    def standard_deviations(self) -> dict[str, float | None]:
+        """Standard deviation of each free parameter: the square root of the covariance's diagonal.
+
+        ``None`` for each parameter when some observable was given without its σ (no covariance).
+        """
+        if self.covariance is None:
+            return {k: None for k in self.free}
         sd = np.sqrt(np.abs(np.diag(self.covariance)))
         return {k: float(sd[i]) for i, k in enumerate(self.free)}
 
@@ -307,7 +312,10 @@ class CalibrationResult(Result):
             "parameters": {**self.parameters, "si": si},
             "free": self.free,
             "observables": self.observables,
-            "covariance": {"parameters": self.free, "matrix": self.covariance.tolist()},
+            "covariance": {
+                "parameters": self.free,
+                "matrix": None if self.covariance is None else self.covariance.tolist(),
+            },
             "predicted": self.predicted,
             **extra,
         }
@@ -391,7 +399,7 @@ def multistart_least_squares(resid, starts, *, bounds=None, max_nfev: int = 2000
 def _validated(body: Body, family: str, observables, fixed, method: str, n: int):
     """Step 1 of :func:`calibrate`: the parameter names, the free ones, the checked observables."""
     if method not in ("eigen", "formula"):
-        raise ParameterError(f"method must be 'eigen' or 'formula', got {method!r}")
+        raise ParameterError(f"unknown method {method!r} (valid: eigen, formula)")
     names = _param_names(family, n)
     for k in fixed:
         if k not in names:
@@ -487,6 +495,11 @@ def calibrate(
     least squares from several starts in log parameters (:func:`multistart_least_squares`), covariance
     (:func:`_covariance`), the observable table and the predictions.
     """
+    require_body(body)
+    if isinstance(observables, (str, bytes)) or not hasattr(observables, "__iter__"):
+        raise ParameterError(f"observables must be a list of Observed* records, got {type(observables).__name__}")
+    if fixed is not None and not isinstance(fixed, dict):
+        raise ParameterError(f"fixed must be a mapping of parameter name to value, got {type(fixed).__name__}")
     fixed = dict(fixed or {})
     names, free, obs = _validated(body, family, observables, fixed, method, n)
     nres = sum(2 if isinstance(o, ObservedLove) else 1 for o in obs)
@@ -512,7 +525,9 @@ def calibrate(
     p = params(best.x)
     rh = build(family, w, p, n)
     fitted = predict(body, rh, obs, method)
-    cov = _covariance(resid, best.x, fitted, np.array([p[k] for k in free]))
+    # a missing sigma is replaced by |target| to weight the fit, but then (J^T W J)^-1 is no covariance
+    has_sigma = all(o.sigma is not None for o in obs)
+    cov = _covariance(resid, best.x, fitted, np.array([p[k] for k in free])) if has_sigma else None
     table = _observable_table(body, rh, obs, method, fitted)
     exact = bool(np.max(np.abs([row["residual"] for row in table])) < 1e-10)
     return CalibrationResult(

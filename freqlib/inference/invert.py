@@ -39,7 +39,7 @@ import numpy as np
 from freqlib.catalogue.bodyfile import load_body
 from freqlib.catalogue.observations import ObservationSet, load_observations
 from freqlib.catalogue.rheologyfile import resolve_rheology
-from freqlib.foundation.errors import ConvergenceError, FreqlibError, ParameterError
+from freqlib.foundation.errors import ConvergenceError, FreqlibError, ParameterError, check_type
 from freqlib.inference.predict import Predictor
 from freqlib.inference.priors import Prior, parse_prior
 from freqlib.inference.sensitivities import table_entries
@@ -428,6 +428,16 @@ def invert(
     ``loguniform:A:B``, ``normal:MEAN:SD``, ``sigma``), in the entry's table unit;
     ``observations``: a set, a name or a path (default: the body's bundled table).
     """
+    check_type("body", body, (str, os.PathLike), "a bundled body's name or a body file's path")
+    if observations is not None:
+        check_type(
+            "observations", observations, (ObservationSet, str, os.PathLike), "an ObservationSet, a name or a path"
+        )
+    for name, value, least in (("steps", steps, 1), ("predictive_draws", predictive_draws, 0)):
+        if isinstance(value, bool) or not isinstance(value, int) or value < least:
+            raise ParameterError(f"{name} must be an integer >= {least}, got {value!r}")
+    if walkers is not None and (isinstance(walkers, bool) or not isinstance(walkers, int) or walkers < 2):
+        raise ParameterError(f"walkers must be an integer >= 2, got {walkers!r}")
     if observations is None or isinstance(observations, (str, os.PathLike)):
         name = os.fspath(body) if observations is None else observations
         if observations is None and not isinstance(body, str):

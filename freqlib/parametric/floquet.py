@@ -36,7 +36,7 @@ from freqlib.foundation.errors import ConvergenceError, ParameterError, show
 from freqlib.foundation.results import Result
 from freqlib.foundation.threads import blas_threads
 from freqlib.freemodes.classify import linear_sum_assignment
-from freqlib.linear.model import LibrationModel
+from freqlib.linear.model import LibrationModel, require_model
 from freqlib.parametric.system import PeriodicSystem, Pump, invariant_blocks, is_trivial, periodic_system
 
 _GAUSS = (0.5 - math.sqrt(3.0) / 6.0, 0.5 + math.sqrt(3.0) / 6.0)
@@ -336,6 +336,11 @@ def floquet(
     """
     from freqlib.freemodes.modes import modes as compute_modes
 
+    require_model(model)
+    if not isinstance(pump, Pump):
+        raise ParameterError(
+            f"pump must be a Pump (freqlib.parametric.system.Pump), got {type(pump).__name__} {show(pump)}"
+        )
     if not (np.isfinite(tol) and tol > 0):
         raise ParameterError(f"tol must be > 0, got {show(tol)}")
     ms = modes if modes is not None else compute_modes(model)

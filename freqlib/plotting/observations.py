@@ -50,6 +50,9 @@ def inversion_plot(result, axes=None):
     for each observation, the data (± 1σ) and the 5-95 % range of the predictions of posterior draws,
     both over the observed value.  Returns ``(fig, axes)``.
     """
+    from freqlib.inference.invert import InversionResult
+
+    check_type("result", result, InversionResult, "an InversionResult (freqlib.invert)")
     from matplotlib.figure import Figure
 
     n = len(result.parameters)

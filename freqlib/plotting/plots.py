@@ -25,6 +25,9 @@ def love_plot(curve, ax=None):
 
     ``curve`` is a :class:`freqlib.rheology.love.LoveCurve`; ``ax`` two axes or ``None``.
     """
+    from freqlib.rheology.love import LoveCurve
+
+    check_type("curve", curve, LoveCurve, "a LoveCurve (freqlib.love_curve)")
     fig, axes = _new_axes(2) if ax is None else (ax[0].figure, list(ax))
     x = curve.sigma / curve.omega
     r = curve.k / curve.k0.real
@@ -40,6 +43,9 @@ def love_plot(curve, ax=None):
 
 def sweep_plot(result, ax=None):
     """x_la and x_dw (FLL and NDFW, numeric and closed form) against the swept parameter."""
+    from freqlib.freemodes.sweep import SweepResult
+
+    check_type("result", result, SweepResult, "a SweepResult (freqlib.sweep_modes)")
     fig, axes = _new_axes(1) if ax is None else (ax.figure, [ax])
     a = axes[0]
     for name, style, label in (

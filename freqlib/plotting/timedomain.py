@@ -21,6 +21,10 @@ def omega_path(run, which: str = "mm") -> np.ndarray:
 def run_plot(run, ax=None):
     """The librations and the path of (ω1, ω2)/|ω| (module docstring); ``ax``: two axes or None.
     Returns the two axes."""
+    from freqlib.foundation.errors import check_type
+    from freqlib.timedomain.run import TimeDomainRun
+
+    check_type("run", run, TimeDomainRun, "a TimeDomainRun (freqlib.integrate)")
     from matplotlib.figure import Figure
 
     if ax is None:

@@ -253,3 +253,19 @@ def test_rheology_file_writer_rejects_an_unknown_model():
 
     with pytest.raises(FreqlibError, match="unknown model 'burgers'"):
         rheology_toml("burgers", {}, source="x")
+
+
+def test_no_covariance_without_every_sigma(earth):
+    # issue 16: an observable without its sigma gave a "covariance" weighted by the target itself
+    # (sigma of mu0 ~ 1300 for mu0 ~ 495); now there is none, and the JSON says null
+    from freqlib.calibration.fit import ObservedPeriod, ObservedQ, calibrate
+
+    with_sigma = calibrate(earth, "kv", CHANDLER[:2])
+    assert with_sigma.covariance is not None
+    bare = calibrate(earth, "kv", [ObservedPeriod(433 * DAY), ObservedQ(127)])
+    assert bare.covariance is None
+    assert bare.standard_deviations == {k: None for k in bare.free}
+    assert bare.to_dict()["covariance"]["matrix"] is None
+    # the fitted values themselves do not depend on the weights of an exact fit
+    for k in bare.free:
+        assert bare.parameters[k] == pytest.approx(with_sigma.parameters[k], rel=1e-8)

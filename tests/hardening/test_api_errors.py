@@ -165,6 +165,25 @@ def _calls(moon, model):
             (lambda: freqlib.integrate(moon, years=1.0, rheology="kv"), "rheology must be"),
             (lambda: freqlib.integrate(moon, years=1.0, forcing="foo"), "foo"),
         ],
+        "invert": [
+            (lambda: freqlib.invert(None), "body must be a bundled body's name"),
+            (lambda: freqlib.invert("moon", observations=3), "observations must be"),
+            (lambda: freqlib.invert("moon", steps=-1), "steps must be an integer >= 1"),
+            (lambda: freqlib.invert("moon", walkers=1), "walkers must be an integer >= 2"),
+            (lambda: freqlib.invert("moon", free={"core.nothing": "uniform:0:1"}), "core.nothing"),
+            (lambda: freqlib.invert("moon", free={"core.flattening": "foo:1"}), "unknown prior 'foo'"),
+        ],
+        "inversion_plot": [(lambda: freqlib.inversion_plot({}), "result must be an InversionResult")],
+        "love_plot": [(lambda: freqlib.love_plot(None), "curve must be a LoveCurve")],
+        "run_plot": [(lambda: freqlib.run_plot({}), "run must be a TimeDomainRun")],
+        "sweep_plot": [(lambda: freqlib.sweep_plot([1, 2]), "result must be a SweepResult")],
+        "floquet": [
+            (lambda: freqlib.floquet(moon, None), "model must be a LibrationModel"),
+            (lambda: freqlib.floquet(model, "alpha_m1"), "pump must be a Pump"),
+        ],
+        "parametric_resonances": [
+            (lambda: freqlib.parametric_resonances("moon"), "model must be a LibrationModel"),
+        ],
         "floquet_map": [
             (lambda: freqlib.floquet_map(moon, [1.0], [0.0]), "model must be a LibrationModel"),
             (lambda: freqlib.floquet_map(model, [1e-6], [0.0], pump="foo"), "unknown pump component 'foo'"),
@@ -178,7 +197,7 @@ def _entry_points():
 
 #: public functions renamed or added on main in the last minutes of the session (issue 16's
 #: report): their bad-input cases are owed
-NOT_YET_COVERED = {"love_plot", "run_plot", "sweep_plot", "floquet", "parametric_resonances"}
+NOT_YET_COVERED: set[str] = set()
 
 
 def test_every_entry_point_has_a_case(moon, model):
