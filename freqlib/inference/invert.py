@@ -433,9 +433,9 @@ def invert(
         check_type(
             "observations", observations, (ObservationSet, str, os.PathLike), "an ObservationSet, a name or a path"
         )
-    for name, value, least in (("steps", steps, 1), ("predictive_draws", predictive_draws, 0)):
+    for arg, value, least in (("steps", steps, 1), ("predictive_draws", predictive_draws, 0)):
         if isinstance(value, bool) or not isinstance(value, int) or value < least:
-            raise ParameterError(f"{name} must be an integer >= {least}, got {value!r}")
+            raise ParameterError(f"{arg} must be an integer >= {least}, got {value!r}")
     if walkers is not None and (isinstance(walkers, bool) or not isinstance(walkers, int) or walkers < 2):
         raise ParameterError(f"walkers must be an integer >= 2, got {walkers!r}")
     if observations is None or isinstance(observations, (str, os.PathLike)):

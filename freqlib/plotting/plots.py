@@ -137,7 +137,7 @@ def cassini_plot(results, param: str | None = None, ax=None, *, label: str = "")
     from freqlib.cassini.offsets import CassiniResult, orbit_plane_projection
 
     sweep = not isinstance(results, CassiniResult)
-    pairs = list(results) if sweep else [(None, results)]
+    pairs: list = list(results) if sweep else [(None, results)]  # type: ignore[arg-type]
     if ax is None:
         fig = Figure(figsize=(11, 4.2) if sweep else (5.5, 4.2), layout="constrained")
         axes = list(fig.subplots(1, 2 if sweep else 1, squeeze=False).ravel())
