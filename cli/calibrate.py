@@ -2,9 +2,12 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import click
 
 import freqlib
+from freqlib.catalogue.columns import write_atomic
 from freqlib.cli.common import checked, format_option, parse_sets
 from freqlib.cli.output import emit, render_table
 from freqlib.foundation.parsing import parse_duration, parse_number
@@ -86,8 +89,8 @@ def calibrate(body, family, elements, period, q, loves, tau, fixes, method, spre
         r = r.with_spread(rounding_spread(b, family, obs, fixed, method=method, n=n))
     if save:
         try:
-            with open(save, "w", encoding="utf-8") as fh:
-                fh.write(r.toml(b))
+            text = r.toml(b)
+            write_atomic(save, lambda tmp: Path(tmp).write_text(text, encoding="utf-8"))
         except OSError as exc:
             raise click.BadParameter(f"cannot write {save}: {exc}", param_hint="--save") from None
     if not r.exact:
@@ -96,7 +99,11 @@ def calibrate(body, family, elements, period, q, loves, tau, fixes, method, spre
         emit(fmt, data=r.to_dict(), headers=[], rows=[])
         return
     sd = r.standard_deviations
-    rows = [[k, v, sd.get(k, "fixed")] + (list(r.spread[k]) if spread else []) for k, v in r.parameters.items()]
+    rows = [
+        [k, v, "fixed" if k not in sd else ("no sigma" if sd[k] is None else sd[k])]
+        + (list(r.spread[k]) if spread else [])
+        for k, v in r.parameters.items()
+    ]
     click.echo(f"{b.name}: {family} fitted by method {method} ({'exact' if r.exact else 'best fit'})")
     click.echo(
         render_table(

@@ -51,6 +51,7 @@ from freqlib.freemodes.exact import mode_eigenvalue
 from freqlib.freemodes.modes import Mode, Modes, modes
 from freqlib.freemodes.sweep import SweepResult, sweep_modes
 from freqlib.inference.compare import CompareResult, compare
+from freqlib.inference.invert import InversionResult, invert
 from freqlib.inference.sensitivities import SensitivityResult, sensitivities
 from freqlib.linear.forced import ForcedLibrations, ForcedTerm, ForcingSpectrum, forced_librations, orbital_forcing
 from freqlib.linear.model import LibrationModel, ModelBatch, libration_model, libration_models
@@ -73,6 +74,7 @@ _PLOTS = {
     "floquet_map_plot": "floquet",
     "run_plot": "timedomain",
     "compare_plot": "observations",
+    "inversion_plot": "observations",
 }
 
 
@@ -182,6 +184,9 @@ __all__ = [
     "compare",
     "CompareResult",
     "sensitivities",
+    "invert",
+    "InversionResult",
+    "inversion_plot",
     "SensitivityResult",
     # parametric resonances
     "floquet",

@@ -30,7 +30,7 @@ from typing import NotRequired, TypedDict
 
 import numpy as np
 
-from freqlib.bodies.records import Body
+from freqlib.bodies.records import Body, require_body
 from freqlib.cassini.guiding import (
     GuidingDict,
     GuidingMotion,
@@ -39,10 +39,11 @@ from freqlib.cassini.guiding import (
     center_and_amplitude,
     guiding_motion,
 )
-from freqlib.foundation.errors import ParameterError
+from freqlib.foundation.errors import ParameterError, show, type_name
 from freqlib.foundation.results import Result
 from freqlib.foundation.rotations import rot1, rot3
-from freqlib.linear.model import LibrationModel
+from freqlib.linear.model import LibrationModel, require_model
+from freqlib.rheology.base import require_rheology
 
 
 def forced_angles(
@@ -61,7 +62,7 @@ def forced_angles(
     y = r.response[:, :, 0] @ np.array(list(u.values()))
     if not np.all(np.isfinite(y)):
         raise ParameterError(
-            f"body {body.name!r}: the forced linear system is singular at phidot = "
+            f"body {show(body.name)}: the forced linear system is singular at phidot = "
             f"{g.phidot:.10g} rad/s (a free mode resonates with the precession, no dissipation)"
         )
     return dict(zip(outs, (complex(v) for v in y)))
@@ -165,6 +166,7 @@ class CassiniResult(Result):
 def cassini_offsets(model: LibrationModel, *, guiding: GuidingMotion | None = None) -> CassiniResult:
     """The Cassini state of the model's body and the inertial offsets δ_m, δ_c, A: direct and closed
     form (``model``: :func:`freqlib.libration_model`, its rheology, rigid mantle and core)."""
+    require_model(model)
     rheology = model.exact_rheology or model.rheology
     return _cassini_offsets(model.body, rheology, rigid=model.rigid, core=model.core, guiding=guiding)
 
@@ -172,6 +174,9 @@ def cassini_offsets(model: LibrationModel, *, guiding: GuidingMotion | None = No
 def _cassini_offsets(
     body: Body, rheology=None, *, rigid: bool = False, core: bool = True, guiding: GuidingMotion | None = None
 ) -> CassiniResult:
+    require_body(body)
+    if rheology is not None:
+        require_rheology(rheology)
     from freqlib.cassini.formulas import formula_offsets
 
     g = guiding_motion(body) if guiding is None else guiding
@@ -235,6 +240,10 @@ def offsets_sweep(
     dissipation: the offsets are infinite there) raises :class:`ParameterError`.
     ``progress``: called with 1 after each value.
     """
+    if not callable(make_body):
+        raise ParameterError(
+            f"make_body must be a callable value -> Body, got {type_name(make_body)} {show(make_body)}"
+        )
     values = [float(v) for v in values]
     out = []
     prev = None  # (value, detuning signs) of the previous point

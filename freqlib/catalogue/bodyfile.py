@@ -18,7 +18,6 @@ from __future__ import annotations
 import copy
 import math
 import os
-import tomllib
 from collections.abc import Mapping
 from importlib import resources
 from pathlib import Path
@@ -27,9 +26,10 @@ from typing import Any
 from freqlib.bodies.derived import ellipticities_to_deformation, principal_to_deformation, stokes_to_deformation
 from freqlib.bodies.records import Body, Core, Orbit, PointMass
 from freqlib.catalogue.rheologyfile import parse_rheology
-from freqlib.catalogue.tomlvalues import TomlReader
+from freqlib.catalogue.tomlvalues import TomlReader, check_path_argument, is_file, parse_toml, read_text_file
 from freqlib.foundation.constants import G
-from freqlib.foundation.errors import BodyFileError, FreqlibError, UnknownBodyError
+from freqlib.foundation.errors import BodyFileError, FreqlibError, ParameterError, UnknownBodyError, show, type_name
+from freqlib.tides.coefficients import tidal_coefficients
 
 SCHEMA = "freqlib-body/1"
 
@@ -149,19 +149,14 @@ def bundled_names() -> list[str]:
 
 def _resolve(name_or_path: str | os.PathLike) -> tuple[str, str, bool]:
     """(text, label, strict) of a body table."""
-    arg = os.fspath(name_or_path)
+    arg = check_path_argument(name_or_path, "body")
     path = Path(arg)
-    if arg.endswith(".toml") or os.sep in arg or path.is_file():
-        if not path.is_file():
-            raise BodyFileError(f"{arg}: no such body file")
-        try:
-            return path.read_text(encoding="utf-8"), str(path), False
-        except (OSError, UnicodeDecodeError) as exc:
-            raise BodyFileError(f"{arg}: cannot read ({exc})") from None
+    if arg.endswith(".toml") or os.sep in arg or is_file(path) or path.is_dir():
+        return read_text_file(arg, "body file"), str(path), False
     names = bundled_names()
     key = arg.lower()
     if key not in names:
-        raise UnknownBodyError(f"unknown body {arg!r} (bundled: {', '.join(names)}; or give a path to a TOML file)")
+        raise UnknownBodyError(f"unknown body {show(arg)} (bundled: {', '.join(names)}; or give a path to a TOML file)")
     return (_tables_root() / f"{key}.toml").read_text(encoding="utf-8"), f"{key}.toml", True
 
 
@@ -199,18 +194,22 @@ def table_text(name_or_path: str | os.PathLike) -> tuple[str, str, bool]:
 def body_from_text(text: str, label: str, *, strict: bool = False, overrides: Mapping[str, Any] | None = None) -> Body:
     """The :class:`Body` of a table's TOML ``text`` (``label`` names it in errors; ``strict``:
     every value needs a source, as in the bundled tables); see :func:`load_body`."""
-    try:
-        doc = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        raise BodyFileError(f"{label}: malformed TOML ({exc})") from None
+    doc = parse_toml(text, label)
     return body_from_doc(doc, label, strict=strict, overrides=overrides)
 
 
 def body_from_doc(doc: dict, label: str, *, strict: bool = False, overrides: Mapping[str, Any] | None = None) -> Body:
     """The :class:`Body` of a parsed table (``doc`` is not modified): :func:`body_from_text`
     without the parsing, for callers that build many bodies from one table (a study)."""
+    if overrides is not None and not isinstance(overrides, Mapping):
+        raise ParameterError(
+            f"overrides must be a mapping {{'section.key': value}}, got {type_name(overrides)} {show(overrides)}"
+        )
     reader = TomlReader(label, strict=strict)
     overrides = dict(overrides or {})
+    for path in overrides:
+        if not isinstance(path, str):
+            raise BodyFileError(f"override {show(path)}: a path is a string 'section.key'")
     early = {k: v for k, v in overrides.items() if k.startswith("inpop19a.")}  # before the expansion
     if early:
         doc = apply_overrides(doc, early, reader)
@@ -239,15 +238,15 @@ def _override_table(doc: dict, path: str) -> tuple[dict, str, str | None]:
         elif parts[0] != "rheologies" and len(parts) == 2 and isinstance(doc.get(parts[0]), dict):
             tab, key = doc[parts[0]], parts[1]
         else:
-            raise BodyFileError(f"override {path!r}: the table has no such section (settable: {sections})")
+            raise BodyFileError(f"override {show(path)}: the table has no such section (settable: {sections})")
         entry = tab.get(key)
         if not (isinstance(entry, dict) and isinstance(entry.get("value"), (int, float))):
             keys = [k for k, e in tab.items() if isinstance(e, dict) and isinstance(e.get("value"), (int, float))]
-            raise BodyFileError(f"override {path!r}: not a settable key (settable here: {', '.join(keys)})")
+            raise BodyFileError(f"override {show(path)}: not a settable key (settable here: {', '.join(keys)})")
         return tab, key, INPOP_KEYS.get(key) if parts[0] == "inpop19a" else None
     section, _, key = path.partition(".")
     if section not in SECTIONS or key not in SECTIONS[section] or SECTIONS[section][key] is None:
-        raise BodyFileError(f"override {path!r}: not a settable key (sections: {sections})")
+        raise BodyFileError(f"override {show(path)}: not a settable key (sections: {sections})")
     return doc.setdefault(section, {}), key, SECTIONS[section][key]
 
 
@@ -268,7 +267,7 @@ def apply_overrides(doc: dict, overrides: Mapping[str, Any], reader: TomlReader)
         elif dimension == "1":
             entry = {"value": value, "unit": "1", "source": "override"}
         else:
-            raise BodyFileError(f"override {path!r}: the table has no such entry; give a value with its unit")
+            raise BodyFileError(f"override {show(path)}: the table has no such entry; give a value with its unit")
         section = path.partition(".")[0]
         for groups in GROUPS.get(section, {}).values():
             for keys in groups.values():
@@ -326,11 +325,38 @@ def _moment_ratio(reader: TomlReader, doc: Mapping[str, Any]) -> tuple[float, fl
     if "c20" not in grav:
         raise reader.fail("bulk.polar_moment", "needs gravity.c20 (I∘ = C + (2/3) C20 m R^2)")
     c = reader.quantity(bulk, "bulk", "polar_moment", "1", positive=True)
-    return c + 2.0 / 3.0 * reader.quantity(grav, "gravity", "c20", "1"), c
+    moment = c + 2.0 / 3.0 * reader.quantity(grav, "gravity", "c20", "1")
+    if not 0.0 < moment <= 2.0 / 3.0:
+        raise reader.fail(
+            "bulk.polar_moment",
+            f"with gravity.c20 implies I∘/(m R^2) = C + (2/3) C20 = {moment:.6g}, outside (0, 2/3] "
+            "(2/3: all the mass on the surface)",
+        )
+    return moment, c
 
 
 def _gravity(reader: TomlReader, doc: Mapping[str, Any], moment: float) -> tuple[float, float, float]:
     grav = reader.table(doc, "gravity")
+    b = _figure(reader, grav, moment)
+    # the Body's own checks, in the names of the table: a mass distribution has principal moments
+    # I_i = I∘(1 - B̄_ii) > 0 obeying the triangle inequality I1 + I2 >= I3 (|B̄_ii| <= 1/2), I1 <= I2 < I3
+    keys = ", ".join(f"gravity.{k}" for k in grav if k in SECTIONS["gravity"])
+    if not all(math.isfinite(x) and -0.5 <= x <= 0.5 for x in b):
+        raise reader.fail(
+            "[gravity]",
+            f"{keys} imply the nominal deformation B̄ = ({b[0]:.6g}, {b[1]:.6g}, {b[2]:.6g}): principal moments "
+            "that no mass distribution has (needs |B̄_ii| <= 1/2: I_i > 0 and I1 + I2 >= I3)",
+        )
+    if not b[0] >= b[1] > b[2]:
+        raise reader.fail(
+            "[gravity]",
+            f"{keys} imply B̄ = ({b[0]:.6g}, {b[1]:.6g}, {b[2]:.6g}): not I1 <= I2 < I3 (an oblate body "
+            "whose largest moment is about the spin axis)",
+        )
+    return b
+
+
+def _figure(reader: TomlReader, grav: dict, moment: float) -> tuple[float, float, float]:
     reader.check_keys(grav, "gravity", SECTIONS["gravity"])
     how = reader.exactly_one(grav, "gravity", GROUPS["gravity"]["gravity"], "the nominal figure")
     if how == "stokes":
@@ -338,7 +364,7 @@ def _gravity(reader: TomlReader, doc: Mapping[str, Any], moment: float) -> tuple
         c22 = reader.quantity(grav, "gravity", "c22", "1")
         s22 = reader.quantity(grav, "gravity", "s22", "1", default=0.0, required=False)
         if c20 >= 0:
-            raise reader.fail("gravity.c20", f"must be < 0 (oblate body), got {c20!r}")
+            raise reader.fail("gravity.c20", f"must be < 0 (oblate body), got {show(c20)}")
         # principal axes: C22 of the rotated field is sqrt(C22^2 + S22^2)
         return stokes_to_deformation(c20, math.hypot(c22, s22), moment)
     if "s22" in grav:
@@ -347,7 +373,7 @@ def _gravity(reader: TomlReader, doc: Mapping[str, Any], moment: float) -> tuple
         a = reader.quantity(grav, "gravity", "alpha", "1", positive=True)
         b = reader.quantity(grav, "gravity", "beta", "1", positive=True)
         if b < a:
-            raise reader.fail("gravity.beta", f"must be >= alpha (I1 <= I2), got beta = {b!r} < alpha = {a!r}")
+            raise reader.fail("gravity.beta", f"must be >= alpha (I1 <= I2), got beta = {show(b)} < alpha = {show(a)}")
         return principal_to_deformation(a, b)
     ae = reader.quantity(grav, "gravity", "alpha_e", "1", positive=True)
     gam = reader.quantity(grav, "gravity", "gamma", "1", nonnegative=True)
@@ -426,7 +452,7 @@ def _orbit(reader: TomlReader, doc: Mapping[str, Any]) -> Orbit | None:
         reader.check_keys(pm, sec, POINT_MASS_KEYS)
         e = reader.quantity(pm, sec, "eccentricity", "1", nonnegative=True)
         if e >= 1.0:
-            raise reader.fail(f"{sec}.eccentricity", f"must be < 1 (bound orbit), got {e!r}")
+            raise reader.fail(f"{sec}.eccentricity", f"must be < 1 (bound orbit), got {show(e)}")
         masses.append(
             PointMass(
                 name=reader.plain(pm, sec, "name", str, default=f"point mass {i}"),
@@ -463,7 +489,7 @@ def build_body(doc: Mapping[str, Any], reader: TomlReader) -> Body:
             raise reader.fail(key, f"unknown top-level key (accepted: {', '.join(sorted(TOP_KEYS))})")
     schema = reader.plain(doc, "", "schema", str, required=True)
     if schema != SCHEMA:
-        raise reader.fail("schema", f"expected {SCHEMA!r}, got {schema!r}")
+        raise reader.fail("schema", f"expected {show(SCHEMA)}, got {show(schema)}")
     name = reader.plain(doc, "", "name", str, required=True)
     rot = reader.table(doc, "rotation")
     reader.check_keys(rot, "rotation", SECTIONS["rotation"])
@@ -497,6 +523,7 @@ def build_body(doc: Mapping[str, Any], reader: TomlReader) -> Body:
         if not isinstance(tab, dict):
             raise reader.fail(f"rheologies.{rname}", "must be a table")
         named[rname] = parse_rheology(tab, f"rheologies.{rname}", reader, body)
+    tidal_coefficients(body)  # the guiding motion exists (eccentricity bound, obliquity, Peale): named by the file
     return body.replace(rheology=rheology, rheologies=named)
 
 

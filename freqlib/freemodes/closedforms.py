@@ -28,8 +28,9 @@ import cmath
 from dataclasses import dataclass
 
 from freqlib.bodies import derived
-from freqlib.bodies.records import Body
+from freqlib.bodies.records import Body, require_body
 from freqlib.foundation.results import Result
+from freqlib.rheology.base import require_rheology
 from freqlib.rheology.love import compliance, compliance_at_zero
 from freqlib.tides.coefficients import tidal_coefficients
 
@@ -80,6 +81,9 @@ def classify_charpf_roots(y: complex, z: complex, f0: float) -> tuple[complex, c
 
 def closed_forms(body: Body, rheology=None, *, rigid: bool = False, core: bool = True) -> ClosedForms:
     """The seed's closed forms for ``body`` (see module docstring)."""
+    require_body(body)
+    if rheology is not None:
+        require_rheology(rheology)
     rh = body.rheology if rheology is None else rheology
     w = body.omega
     has_core = core and body.core is not None

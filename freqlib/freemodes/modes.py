@@ -22,10 +22,12 @@ from typing import Any, NotRequired, TypedDict
 import numpy as np
 
 from freqlib.foundation.constants import DAY, YEAR
+from freqlib.foundation.errors import check_choice
 from freqlib.foundation.results import Result
+from freqlib.foundation.threads import with_blas_threads
 from freqlib.freemodes.classify import LABELS, classify_model, spectrum
 from freqlib.freemodes.closedforms import ClosedForms, closed_forms
-from freqlib.linear.model import LibrationModel
+from freqlib.linear.model import LibrationModel, require_model
 from freqlib.tides.coefficients import precession_rate, tidal_coefficients
 
 ROTATIONAL = (
@@ -165,10 +167,15 @@ class Modes(Result):
         return iter(self.all)
 
     def by_name(self, name: str) -> list[Mode]:
+        """The modes labelled ``name`` (one of ``LABELS``; an unknown name is a ParameterError)."""
+        check_choice("mode name", name, LABELS)
         return [m for m in self.all if m.name == name]
 
     def representative(self, name: str) -> Mode | None:
-        """The member of a label reported in tables: Im λ > 0 (spin-down: the real mode)."""
+        """The member of a label reported in tables: Im λ > 0 (spin-down: the real mode).
+
+        ``None`` when this model has no mode of that label (e.g. no FLL without a core);
+        a name that is not a label (``LABELS``) raises :class:`ParameterError`."""
         return representative_member(self.by_name(name), lambda m: m.frequency)
 
     @property
@@ -268,6 +275,7 @@ def tidal_gamma(model: LibrationModel) -> float:
     return ellipticities(model.body).gamma
 
 
+@with_blas_threads(lambda model, **_: model.reduced.A.shape[0] if isinstance(model, LibrationModel) else 0)
 def modes(model: LibrationModel, *, method: str = "fast") -> Modes:
     """Every eigenvalue and eigenvector of ``model``, classified (module docstring).
 
@@ -276,6 +284,7 @@ def modes(model: LibrationModel, *, method: str = "fast") -> Modes:
     ``"homotopy"`` or ``"continuation"`` (always continue).  The labels are the same; the
     returned object's ``classification`` says which path gave them.
     """
+    require_model(model)
     a = model.reduced.A
     lam, vecs, trivial, cond = spectrum(a, condition=True)
     rh = model.exact_rheology if model.exact_rheology is not None else model.rheology

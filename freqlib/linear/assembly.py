@@ -35,7 +35,7 @@ import numpy as np
 
 from freqlib.bodies import derived
 from freqlib.bodies.records import Body
-from freqlib.foundation.errors import ParameterError
+from freqlib.foundation.errors import ParameterError, show
 from freqlib.linear.descriptor import Descriptor, StateSpaceData
 from freqlib.linear.operators import (
     DEFORMATION_NAMES,
@@ -84,7 +84,7 @@ class Physics:
         if not self.rigid:
             if not getattr(rheology, "is_rational", False):
                 raise ParameterError(
-                    f"rheology {rheology.name!r} is not rational: use its rational_approximation(band) "
+                    f"rheology {show(rheology.name)} is not rational: use its rational_approximation(band) "
                     "(a GeneralizedMaxwell) for the linear model"
                 )
             r = _realisation(rheology, self.omega)

@@ -22,8 +22,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from freqlib.bodies.records import Body
-from freqlib.foundation.errors import ParameterError
+from freqlib.bodies.records import Body, require_body
+from freqlib.foundation.errors import ParameterError, check_type, show
 from freqlib.linear.assembly import (
     STOKES_INPUTS,
     TIDAL_INPUTS,
@@ -35,7 +35,7 @@ from freqlib.linear.assembly import (
     system_matrices,
 )
 from freqlib.linear.descriptor import Descriptor, StateSpaceData
-from freqlib.rheology.base import RheologyModel
+from freqlib.rheology.base import RheologyModel, require_rheology
 
 
 def _input_scale(name: str, omega: float) -> float:
@@ -153,7 +153,7 @@ def _indices(names, available, what) -> list[int]:
     out = []
     for n in names:
         if n not in available:
-            raise ParameterError(f"unknown {what} {n!r} (valid: {', '.join(available)})")
+            raise ParameterError(f"unknown {what} {show(n)} (valid: {', '.join(available)})")
         out.append(available.index(n))
     return out
 
@@ -210,13 +210,20 @@ def libration_models(bodies, rheology=None, *, rigid: bool = False, core: bool =
     """
     from freqlib.tides.coefficients import tidal_coefficients
 
+    if isinstance(bodies, (str, bytes, Body)) or not hasattr(bodies, "__iter__"):
+        raise ParameterError(f"bodies must be a sequence of Body records, got {type(bodies).__name__} {show(bodies)}")
     bodies = tuple(bodies)
     if not bodies:
         raise ParameterError("libration_models needs at least one body")
+    for i, body in enumerate(bodies):
+        require_body(body, f"bodies[{i}]")
     if rheology is None or not isinstance(rheology, (list, tuple)):
         rheology = [rheology] * len(bodies)
     elif len(rheology) != len(bodies):
         raise ParameterError(f"rheology: {len(rheology)} models for {len(bodies)} bodies")
+    for i, rh in enumerate(rheology):
+        if rh is not None:
+            require_rheology(rh, f"rheology[{i}]" if len(set(map(id, rheology))) > 1 else "rheology")
     tides, physics, used = {}, [], []
     for body, rh in zip(bodies, rheology):
         rh, _, _ = _model_rheology(body, rh, rigid)
@@ -259,6 +266,9 @@ def libration_model(body: Body, rheology=None, *, rigid: bool = False, core: boo
     core : bool
         Model the fluid core (ignored for a body without one).
     """
+    require_body(body)
+    if rheology is not None:
+        require_rheology(rheology)
     rh, exact, err = _model_rheology(body, rheology, rigid)
     desc = assemble(body, rh, rigid=rigid, core=core)
     return LibrationModel(
@@ -272,3 +282,8 @@ def libration_model(body: Body, rheology=None, *, rigid: bool = False, core: boo
         exact_rheology=exact,
         approximation_error=err,
     )
+
+
+def require_model(value, name: str = "model") -> LibrationModel:
+    """``value`` if it is a :class:`LibrationModel`; else a :class:`ParameterError` naming the argument."""
+    return check_type(name, value, LibrationModel, "a LibrationModel (freqlib.libration_model(body))")

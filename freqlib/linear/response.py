@@ -41,10 +41,10 @@ from typing import NotRequired, TypedDict
 
 import numpy as np
 
-from freqlib.foundation.errors import ParameterError
+from freqlib.foundation.errors import ParameterError, show
 from freqlib.foundation.results import Result
 from freqlib.foundation.threads import with_blas_threads
-from freqlib.linear.model import LibrationModel, _input_scale
+from freqlib.linear.model import LibrationModel, _input_scale, require_model
 
 #: modal method allowed up to this eigenvector condition number (error ~ κ ε <= 1e-10)
 MODAL_CONDITION_LIMIT = 1e5
@@ -124,9 +124,9 @@ class FrequencyResponse(Result):
     def pair(self, output: str, input: str) -> np.ndarray:
         """The complex response of one output to one input, shape (F,)."""
         if output not in self.outputs:
-            raise ParameterError(f"unknown output {output!r} (in this result: {', '.join(self.outputs)})")
+            raise ParameterError(f"unknown output {show(output)} (in this result: {', '.join(self.outputs)})")
         if input not in self.inputs:
-            raise ParameterError(f"unknown input {input!r} (in this result: {', '.join(self.inputs)})")
+            raise ParameterError(f"unknown input {show(input)} (in this result: {', '.join(self.inputs)})")
         return self.response[self.outputs.index(output), self.inputs.index(input)]
 
     def ratio(self, other: FrequencyResponse) -> np.ndarray:
@@ -199,7 +199,7 @@ def _check_grid(chi) -> np.ndarray:
         raise ParameterError("chi must be a non-empty 1-D array of forcing frequencies (rad/s)")
     bad = ~np.isfinite(chi) | (chi <= 0)
     if np.any(bad):
-        raise ParameterError(f"forcing frequencies must be finite and > 0 (rad/s); got {chi[bad][0]!r}")
+        raise ParameterError(f"chi: forcing frequencies must be finite and > 0 (rad/s); got {show(chi[bad][0])}")
     return chi
 
 
@@ -396,7 +396,7 @@ def _verify(g, a, b, c, d, s, redo, basis, every: int = 64) -> np.ndarray:
     return out
 
 
-@with_blas_threads(lambda model, *_, **__: model.reduced.A.shape[0])  # freqlib.foundation.threads
+@with_blas_threads(lambda model, *_, **__: model.reduced.A.shape[0] if isinstance(model, LibrationModel) else 0)
 def frequency_response(
     model: LibrationModel, chi, inputs=None, outputs=None, *, method: str = "auto", _basis=None
 ) -> FrequencyResponse:
@@ -409,11 +409,12 @@ def frequency_response(
     inputs, outputs : names (default: all); see ``model.input_names``, ``model.output_names``
     method : "auto" (default), "modal" or "direct" (module docstring)
     """
+    require_model(model)
     chi = _check_grid(chi)
     ii = list(range(len(model.input_names))) if inputs is None else model.input_index(inputs)
     oo = list(range(len(model.output_names))) if outputs is None else model.output_index(outputs)
     if method not in ("auto", "modal", "direct"):
-        raise ParameterError(f"method must be 'auto', 'modal' or 'direct', got {method!r}")
+        raise ParameterError(f"method must be 'auto', 'modal' or 'direct', got {show(method)}")
     r = model.reduced
     w = model.omega
     # SI units folded into B, C, D: outputs omega_mm in rad/s, inputs per SI unit
@@ -454,3 +455,37 @@ def frequency_response(
         model.body.name,
         model.rigid,
     )
+
+
+#: below this a magnitude has lost its precision (the smallest normal double is 2.2e-308)
+UNDERFLOW = 1e-280
+
+
+def estimate_seconds(
+    model: LibrationModel, chi, inputs=None, outputs=None, *, sample: int = 2000, repeats: int = 1
+) -> float:
+    """Estimated run time (s) of ``repeats`` calls of :func:`frequency_response` on the grid ``chi``,
+    measured on its first ``sample`` frequencies (0 for a grid no longer than the sample)."""
+    import time
+
+    chi = np.asarray(chi, dtype=float)
+    if chi.size <= sample:
+        return 0.0
+    t0 = time.perf_counter()
+    frequency_response(model, chi[:sample], inputs, outputs)
+    return repeats * (time.perf_counter() - t0) * chi.size / sample
+
+
+def underflow_start(result: FrequencyResponse) -> float | None:
+    """χ/ω of the first frequency where a magnitude of ``result`` underflows double precision
+    (below ``UNDERFLOW``, or not finite); ``None`` if none does, or if a pair is zero everywhere
+    (an output its input does not reach: a true zero)."""
+    mag = np.abs(result.response)
+    flat = mag.reshape(-1, mag.shape[-1])
+    for row in flat:
+        if np.all(row == 0.0):
+            continue
+        bad = np.flatnonzero(~np.isfinite(row) | (row < UNDERFLOW))
+        if bad.size:
+            return float(result.chi[bad[0]] / result.omega)
+    return None

@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from freqlib.foundation.errors import ParameterError, check_type, show, type_name
+
 
 def _new_axes(nrows: int):
     from matplotlib.figure import Figure
@@ -23,6 +25,9 @@ def love_plot(curve, ax=None):
 
     ``curve`` is a :class:`freqlib.rheology.love.LoveCurve`; ``ax`` two axes or ``None``.
     """
+    from freqlib.rheology.love import LoveCurve
+
+    check_type("curve", curve, LoveCurve, "a LoveCurve (freqlib.love_curve)")
     fig, axes = _new_axes(2) if ax is None else (ax[0].figure, list(ax))
     x = curve.sigma / curve.omega
     r = curve.k / curve.k0.real
@@ -38,6 +43,9 @@ def love_plot(curve, ax=None):
 
 def sweep_plot(result, ax=None):
     """x_la and x_dw (FLL and NDFW, numeric and closed form) against the swept parameter."""
+    from freqlib.freemodes.sweep import SweepResult
+
+    check_type("result", result, SweepResult, "a SweepResult (freqlib.sweep_modes)")
     fig, axes = _new_axes(1) if ax is None else (ax.figure, [ax])
     a = axes[0]
     for name, style, label in (
@@ -63,6 +71,9 @@ def bode_plot(result, ax=None, *, output=None, input=None, modes=None, parametri
     as a second layer, the frequencies χ = 2σ0/j, j in ``parametric_orders``, where parametric
     resonance can occur (dotted; seed Section "Parametric Resonances").  Returns the axes.
     """
+    from freqlib.linear.response import FrequencyResponse
+
+    check_type("result", result, FrequencyResponse, "a FrequencyResponse (freqlib.frequency_response)")
     fig, axes = _new_axes(2) if ax is None else (ax[0].figure, list(ax))
     x = result.chi / result.omega
     pairs = [
@@ -110,12 +121,23 @@ def cassini_plot(results, param: str | None = None, ax=None, *, label: str = "")
     orbital plane (arcmin; resonant bodies), with the rigid Cassini state; right (sweeps): δ_m1
     and δ_m2 (arcsec) against the parameter.  ``ax``: two axes or ``None``.
     """
+    from freqlib.cassini.offsets import CassiniResult, OffsetsSweep
+
+    if not isinstance(results, (CassiniResult, OffsetsSweep)) and not (
+        isinstance(results, list)
+        and results
+        and all(isinstance(r, tuple) and len(r) == 2 and isinstance(r[1], CassiniResult) for r in results)
+    ):
+        raise ParameterError(
+            "results must be a CassiniResult, an OffsetsSweep or its (value, result) pairs, "
+            f"got {type_name(results)} {show(results)}"
+        )
     from matplotlib.figure import Figure
 
     from freqlib.cassini.offsets import CassiniResult, orbit_plane_projection
 
     sweep = not isinstance(results, CassiniResult)
-    pairs = list(results) if sweep else [(None, results)]
+    pairs: list = list(results) if sweep else [(None, results)]  # type: ignore[arg-type]
     if ax is None:
         fig = Figure(figsize=(11, 4.2) if sweep else (5.5, 4.2), layout="constrained")
         axes = list(fig.subplots(1, 2 if sweep else 1, squeeze=False).ravel())

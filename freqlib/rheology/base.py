@@ -16,7 +16,7 @@ from typing import TYPE_CHECKING, Any, ClassVar
 
 import numpy as np
 
-from freqlib.foundation.errors import RheologyError
+from freqlib.foundation.errors import RheologyError, check_type, show
 from freqlib.rheology.characteristic_time import characteristic_time_numeric
 from freqlib.rheology.validation import finite, gravitational_modulus, rotation_rate
 
@@ -148,7 +148,7 @@ class RheologyModel:
         for field, key, power in cls._SCALING:
             if key not in values:
                 if field in required:
-                    raise RheologyError(f"{owner}: missing nondimensional key {key!r}")
+                    raise RheologyError(f"{owner}: missing nondimensional key {show(key)}")
                 continue
             value = values[key]
             if isinstance(value, (list, tuple, np.ndarray)):
@@ -156,3 +156,15 @@ class RheologyModel:
             else:
                 kwargs[field] = finite(owner, key, value) * w**power
         return cls(**kwargs)
+
+
+def require_rheology(value, name: str = "rheology"):
+    """``value`` if it is a rheology model of :mod:`freqlib.rheology`; else a :class:`RheologyError`
+    naming the argument (a name such as ``"maxwell"`` is resolved by :func:`freqlib.resolve_rheology`)."""
+    return check_type(
+        name,
+        value,
+        RheologyModel,
+        "a rheology model (freqlib.KelvinVoigt(...), body.rheology, or freqlib.resolve_rheology(body, name))",
+        error=RheologyError,
+    )

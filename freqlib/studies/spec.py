@@ -198,6 +198,8 @@ def make_plan(
     vary: Mapping[str, object], entries: Mapping, *, samples: int | None, seed: int, chunk_size: int | None
 ) -> Plan:
     """The :class:`Plan` of ``vary`` over a table's ``entries`` (path -> TableEntry)."""
+    if not isinstance(vary, Mapping):
+        raise StudyError(f"vary must be a mapping {{path: spec}}, got {type(vary).__name__}")
     if not vary:
         raise StudyError("vary: give at least one table entry to vary (e.g. core.flattening=lin:1e-4:3e-4:5)")
     paths, specs, units = [], [], []
