@@ -125,6 +125,16 @@ def mutated_document(draw, base: dict) -> tuple[str | bytes, str]:
     return text, "; ".join(done) or "unchanged"
 
 
+def input_class(what: str) -> str:
+    """The class of a generated document, from ``mutated_document``'s description (for the
+    statistics of the long run, docs/reliability.md)."""
+    if what.startswith("random bytes"):
+        return "random bytes"
+    if what.startswith("nesting depth"):
+        return "deep nesting"
+    return "keys mutated, truncated" if what.endswith("truncated") else "keys mutated"
+
+
 # ----------------------------------------------------------------------------- arguments
 ARG_VALUES = st.one_of(
     st.sampled_from(

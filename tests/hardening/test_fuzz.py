@@ -11,7 +11,7 @@ import importlib.util
 from pathlib import Path
 
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, event, given, settings
 from hypothesis import strategies as st
 
 pytestmark = pytest.mark.fuzz
@@ -73,11 +73,15 @@ def test_documents_through_the_api(workdir, data):
         def load(p):
             return freqlib.load_rheology(p, moon)
 
+    event(f"input: {'body' if load is freqlib.load_body else 'rheology'} {fuzzing.input_class(what)}")
     try:
         load(path)
     except freqlib.FreqlibError as exc:
         msg = str(exc)
         assert msg.startswith(path) and "\n" not in msg and len(msg) < 1000, (what, msg)
+        event("outcome: refused (FreqlibError naming the file)")
+    else:
+        event("outcome: loaded")
 
 
 @settings(max_examples=_examples(40, 600), **COMMON)
@@ -86,9 +90,10 @@ def test_body_documents(workdir, data):
     name = data.draw(st.sampled_from(sorted(BASES)))
     content, what = data.draw(fuzzing.mutated_document(BASES[name]))
     path = _write(workdir, content, "body.toml")
+    event(f"input: {fuzzing.input_class(what)}")
     for command in (["show", path], ["eig", path]):
         r = fuzzing.run(command)
-        fuzzing.assert_contract(r, command, must_name=(path,))
+        event(f"outcome {command[0]}: {fuzzing.assert_contract(r, command, must_name=(path,))}")
         if r.exit_code != 0:
             break  # eig of a body that show refuses refuses it too
 
@@ -99,7 +104,8 @@ def test_rheology_documents(workdir, data):
     content, what = data.draw(fuzzing.mutated_document(fuzzing.rheology_document()))
     path = _write(workdir, content, "rheology.toml")
     command = ["love", "moon", "--rheology", path, "--n", "5"]
-    fuzzing.assert_contract(fuzzing.run(command), command, must_name=(path,))
+    event(f"input: {fuzzing.input_class(what)}")
+    event(f"outcome: {fuzzing.assert_contract(fuzzing.run(command), command, must_name=(path,))}")
 
 
 def _commands():
@@ -117,6 +123,6 @@ def test_command_arguments(name):
     @settings(max_examples=_examples(6, 100), **COMMON)
     @given(args=fuzzing.command_arguments(command))
     def check(args):
-        fuzzing.assert_contract(fuzzing.run(args), args)
+        event(f"outcome: {fuzzing.assert_contract(fuzzing.run(args), args)}")
 
     check()
