@@ -232,8 +232,10 @@ def _override_table(doc: dict, path: str) -> tuple[dict, str, str | None]:
     ``SECTION.KEY``, ``rheology.KEY``, ``rheologies.NAME.KEY`` or ``inpop19a.KEY``."""
     parts = path.split(".")
     sections = ", ".join([*SECTIONS, "rheology", "rheologies.NAME", "inpop19a"])
+    named = doc.get("rheologies")
+    named = named.get(parts[1]) if isinstance(named, dict) and len(parts) == 3 else None
     if parts[0] in ("rheology", "rheologies", "inpop19a"):
-        if parts[0] == "rheologies" and len(parts) == 3 and isinstance(doc.get("rheologies", {}).get(parts[1]), dict):
+        if parts[0] == "rheologies" and isinstance(named, dict):
             tab, key = doc["rheologies"][parts[1]], parts[2]
         elif parts[0] != "rheologies" and len(parts) == 2 and isinstance(doc.get(parts[0]), dict):
             tab, key = doc[parts[0]], parts[1]
@@ -317,11 +319,11 @@ def expand_inpop19a(doc: dict, reader: TomlReader) -> dict:
 
 # ----------------------------------------------------------------------------- building
 def _moment_ratio(reader: TomlReader, doc: Mapping[str, Any]) -> tuple[float, float | None]:
-    bulk = doc["bulk"]
+    bulk = reader.table(doc, "bulk")
     how = reader.exactly_one(bulk, "bulk", GROUPS["bulk"]["moment"], "the mean moment of inertia")
     if how == "moment":
         return reader.quantity(bulk, "bulk", "moment", "1", positive=True), None
-    grav = doc.get("gravity", {})
+    grav = reader.table(doc, "gravity", required=False) or {}  # a section given as a number: one line
     if "c20" not in grav:
         raise reader.fail("bulk.polar_moment", "needs gravity.c20 (I∘ = C + (2/3) C20 m R^2)")
     c = reader.quantity(bulk, "bulk", "polar_moment", "1", positive=True)

@@ -95,6 +95,7 @@ class TomlReader:
         self.error = error
 
     def fail(self, key: str, message: str) -> Exception:
+        key = key if key.isprintable() else repr(key)[1:-1]  # a newline or control character in a key name
         key = key if len(key) <= 80 else key[:77] + "..."  # a hostile key name stays one readable line
         message = " ".join(message.split())  # one line, whatever the value contained
         return self.error(f"{self.source}: {key}: {message}")
