@@ -4,7 +4,16 @@ from __future__ import annotations
 
 import click
 
-from freqlib.cli.common import body_options, check_figure_path, checked, dpi_option, format_option, load, save_figure
+from freqlib.cli.common import (
+    body_options,
+    check_figure_path,
+    checked,
+    dpi_option,
+    figure_subject,
+    format_option,
+    load,
+    save_figure,
+)
 from freqlib.cli.output import emit
 from freqlib.foundation.errors import check_positive
 from freqlib.foundation.parsing import log_grid
@@ -86,7 +95,7 @@ def bode(body, rheology, sets, inp, out, wmin, wmax, n, rigid, compare_rigid, no
         from freqlib.freemodes.modes import modes
         from freqlib.plotting.plots import bode_plot
 
-        save_figure(bode_plot(r, modes=modes(model)), plot)
+        save_figure(bode_plot(r, modes=modes(model), title=figure_subject(b, rh, rigid)), plot)
     d = r.to_dict()
     pair = {"chi_over_omega": d["chi_over_omega"], **d["responses"][0]}
     emit(

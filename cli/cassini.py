@@ -9,9 +9,11 @@ from freqlib.cli.common import (
     body_maker,
     body_options,
     dpi_option,
+    figure_subject,
     format_option,
     load,
     model_options,
+    parameter_unit,
     save_figure,
     sweep_range_options,
     sweep_values,
@@ -69,7 +71,7 @@ def cassini(body, rheology, sets, rigid, no_core, param, start, stop, n, log, pl
         if plot:
             from freqlib.plotting.plots import cassini_plot
 
-            save_figure(cassini_plot(r), plot)
+            save_figure(cassini_plot(r, title=figure_subject(b, rh, rigid)), plot)
         g = r.guiding
         title = (
             f"{b.name}: theta_g = {convert(g.theta_g, 'rad', 'deg', 'angle'):.6g} deg, psidot = {g.psidot:.6g} rad/s, "
@@ -96,7 +98,10 @@ def cassini(body, rheology, sets, rigid, no_core, param, start, stop, n, log, pl
     if plot:
         from freqlib.plotting.plots import cassini_plot
 
-        save_figure(cassini_plot(res, param), plot)
+        base = make(values[0])
+        rh0 = base.rheology if rheology is None else freqlib.resolve_rheology(base, rheology)
+        title = figure_subject(base, rh0, rigid)
+        save_figure(cassini_plot(res, param, unit=parameter_unit(body, param, sets), title=title), plot)
     data = res.to_dict()
     headers = [
         param,

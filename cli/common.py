@@ -136,6 +136,25 @@ def save_figure(axes, path: str) -> None:
         raise click.BadParameter(f"cannot write {path}: {one_line(exc)}", param_hint="--plot") from None
 
 
+def figure_subject(body, rheology=None, rigid: bool = False) -> str:
+    """The subject of a figure's title: the body and its mantle (``Moon, Maxwell mantle``)."""
+    from freqlib.plotting.labels import subject
+
+    return subject(body.name, None if rigid or rheology is None else rheology.name)
+
+
+def parameter_unit(body: str, param: str, sets: tuple[str, ...] = ()) -> str | None:
+    """The unit of a swept parameter: of a body-level name, or of the table entry SECTION.KEY
+    (the unit ``--from``/``--to`` are given in); None if the table has no such entry."""
+    from freqlib.inference.sensitivities import table_entries
+    from freqlib.plotting.labels import PARAMETER_UNITS
+
+    if param in PARAMETER_UNITS:
+        return PARAMETER_UNITS[param]
+    entry = table_entries(body, parse_sets(sets)).get(param)
+    return None if entry is None else entry[1]
+
+
 def one_line(text) -> str:
     return " ".join(str(text).split())
 

@@ -11,6 +11,7 @@ from freqlib.cli.common import (
     dpi_option,
     format_option,
     model_options,
+    parameter_unit,
     save_figure,
     sweep_range_options,
     sweep_values,
@@ -55,7 +56,7 @@ def eig_sweep(body, rheology, sets, rigid, no_core, param, start, stop, n, log, 
     if plot:
         from freqlib.plotting.plots import sweep_plot
 
-        save_figure(sweep_plot(r), plot)
+        save_figure(sweep_plot(r, unit=parameter_unit(body, param, sets)), plot)
     cols = r.columns()
     emit(
         fmt,

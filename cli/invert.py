@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import click
 
-from freqlib.cli.common import format_option, parse_sets, save_figure
+from freqlib.cli.common import figure_subject, format_option, load, parse_sets, save_figure
 from freqlib.cli.output import emit
 from freqlib.cli.progress import progress_bar, quiet_option
 
@@ -81,7 +81,7 @@ def invert(
     if plot:
         from freqlib.plotting.observations import inversion_plot
 
-        save_figure(inversion_plot(r)[0], plot)
+        save_figure(inversion_plot(r, title=figure_subject(*load(body, rheology, sets)))[0], plot)
     rows = [
         [p.path, p.unit, p.prior, p.map, p.map_sigma, p.median, *p.ci68, *p.ci95, p.autocorr_time] for p in r.parameters
     ]

@@ -4,7 +4,16 @@ from __future__ import annotations
 
 import click
 
-from freqlib.cli.common import body_options, checked, dpi_option, format_option, load, model_options, save_figure
+from freqlib.cli.common import (
+    body_options,
+    checked,
+    dpi_option,
+    figure_subject,
+    format_option,
+    load,
+    model_options,
+    save_figure,
+)
 from freqlib.cli.output import emit, render_table
 from freqlib.cli.progress import progress_bar, quiet_option
 
@@ -162,7 +171,7 @@ def parametric(
         if plot:
             from freqlib.plotting.floquet import floquet_map_plot
 
-            save_figure(floquet_map_plot(result), plot)
+            save_figure(floquet_map_plot(result, title=figure_subject(b, rh, rigid)), plot)
     table = None
     if b.orbit is not None and b.orbit.resonance is not None:
         with progress_bar(5, f"{b.name}: own forcing", quiet=quiet) as progress:

@@ -289,7 +289,8 @@ def expand_inpop19a(doc: dict, reader: TomlReader) -> dict:
         if s in doc:
             raise reader.fail(f"[{s}]", "give either [inpop19a] or the sections [bulk], [gravity], [core]")
     reader.check_keys(inp, "inpop19a", INPOP_KEYS)
-    v = {k: reader.quantity(inp, "inpop19a", k, d) for k, d in INPOP_KEYS.items()}
+    positive = ("EMRAT", "GM_EMB", "k2", "C_T", "C_c", "R_T")  # divided by below, or physically > 0
+    v = {k: reader.quantity(inp, "inpop19a", k, d, positive=k in positive) for k, d in INPOP_KEYS.items()}
     src = "derived from [inpop19a] by the seed's Section 'INPOP19a parameters'"
 
     def q(value, unit="1"):
@@ -297,6 +298,10 @@ def expand_inpop19a(doc: dict, reader: TomlReader) -> dict:
 
     gm = v["GM_EMB"] / (1.0 + v["EMRAT"])
     io = v["C_T"] + 2.0 / 3.0 * v["C20T"]  # I∘T/(M R_T^2)
+    if not 0.0 < io <= 2.0 / 3.0:
+        raise reader.fail(
+            "inpop19a.C_T", f"with C20T implies I∘/(M R^2) = C_T + (2/3) C20T = {io:.6g}, outside (0, 2/3]"
+        )
     ioc = v["C_c"] + 2.0 / 3.0 * v["C20c"]  # I∘c/(M R_T^2)
     kc_over_io = v["kc_over_C_T"] * v["C_T"] / io  # k̄_c = k_c / I∘T  (s^-1)
     mu0_inpop = 3.0 * gm * io / (v["R_T"] ** 3 * v["k2"])  # μ0 of INPOP19a (with γ = 0)
@@ -519,6 +524,7 @@ def build_body(doc: Mapping[str, Any], reader: TomlReader) -> Body:
         source=reader.source,
         seed=_seed(reader, doc),
     )
+    _check_scales(reader, body)
     rheology = parse_rheology(reader.table(doc, "rheology"), "rheology", reader, body)
     named = {}
     for rname, tab in (reader.table(doc, "rheologies", required=False) or {}).items():
@@ -527,6 +533,30 @@ def build_body(doc: Mapping[str, Any], reader: TomlReader) -> Body:
         named[rname] = parse_rheology(tab, f"rheologies.{rname}", reader, body)
     tidal_coefficients(body)  # the guiding motion exists (eccentricity bound, obliquity, Peale): named by the file
     return body.replace(rheology=rheology, rheologies=named)
+
+
+#: kg/m^3, the density of nuclear matter: no body of this model is denser (a bound the parsed
+#: numbers can break, e.g. a radius of 5e-324 m, whose cube is 0)
+NUCLEAR_DENSITY = 2.3e17
+
+
+def _check_scales(reader: TomlReader, body: Body) -> None:
+    """The body holds together: its mean density is finite and below nuclear density, and gravity
+    at the equator exceeds the centrifugal acceleration, ω² R³ / (G m) < 1 (the model's figure is a
+    small deformation of a sphere; beyond 1 the surface would fly off)."""
+    from freqlib.foundation.constants import G
+
+    density = 3.0 * body.gm / (4.0 * math.pi * G * body.radius**3) if body.radius**3 > 0 else math.inf
+    if not density < NUCLEAR_DENSITY:
+        raise reader.fail(
+            "bulk.radius", f"with bulk.mass gives a mean density of {density:.3g} kg/m^3, above nuclear density"
+        )
+    spin = body.omega**2 * body.radius**3 / body.gm
+    if not spin < 1.0:
+        raise reader.fail(
+            "rotation",
+            f"ω² R³ / (G m) = {spin:.3g} >= 1: the body spins faster than gravity holds its equator (breakup)",
+        )
 
 
 def _seed(reader: TomlReader, doc: Mapping[str, Any]) -> dict:

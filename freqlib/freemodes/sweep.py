@@ -82,6 +82,8 @@ class SweepResult(Result):
     numeric: dict[str, np.ndarray]
     formula: dict[str, np.ndarray]
     warnings: list[str]
+    body: str = ""  #: the name of the first body of the sweep (figure titles)
+    rheology: str | None = ""  #: the name of its rheology (None: rigid mantle)
 
     def __post_init__(self):
         object.__setattr__(self, "values", np.asarray(self.values, dtype=float))
@@ -225,4 +227,5 @@ def sweep_modes(
             columns[n].append(np.nan + 0j if lam is None else complex(lam.real, abs(lam.imag)))
     numeric = {n: v for n, v in numeric.items() if not np.all(np.isnan(v))}
     formula = {n: np.array(v) for n, v in columns.items() if n in numeric}
-    return SweepResult(param, values, first.omega, numeric, formula, warnings)
+    rh0 = None if rigid else getattr(rh_of(first), "name", None)
+    return SweepResult(param, values, first.omega, numeric, formula, warnings, first.name, rh0)

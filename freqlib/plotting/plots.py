@@ -10,6 +10,15 @@ from __future__ import annotations
 import numpy as np
 
 from freqlib.foundation.errors import ParameterError, check_type, show, type_name
+from freqlib.plotting.labels import (
+    parameter_label,
+    ratio_unit,
+    readable_ticks,
+    subject,
+    vertical_labels,
+    with_unit,
+)
+from freqlib.plotting.labels import title as title_of
 
 
 def _new_axes(nrows: int):
@@ -20,10 +29,11 @@ def _new_axes(nrows: int):
     return fig, list(axes)
 
 
-def love_plot(curve, ax=None):
+def love_plot(curve, ax=None, *, title: str | None = None):
     """Re and Im of k(σ)/k(0) against σ/ω on a log axis (as the seed's Figure Lovefig).
 
-    ``curve`` is a :class:`freqlib.rheology.love.LoveCurve`; ``ax`` two axes or ``None``.
+    ``curve`` is a :class:`freqlib.rheology.love.LoveCurve`; ``ax`` two axes or ``None``;
+    ``title``: the figure's subject (default the body and rheology of ``curve``).
     """
     from freqlib.rheology.love import LoveCurve
 
@@ -33,16 +43,21 @@ def love_plot(curve, ax=None):
     r = curve.k / curve.k0.real
     axes[0].semilogx(x, r.real, label=curve.rheology)
     axes[1].semilogx(x, r.imag, label=curve.rheology)
-    axes[0].set_ylabel("Re k(σ)/k(0)")
-    axes[1].set_ylabel("Im k(σ)/k(0)")
-    axes[1].set_xlabel("σ/ω")
-    axes[0].set_title(f"{curve.body}: Love number")
+    axes[0].set_ylabel(with_unit("Re k(σ)/k(0)", "1"))
+    axes[1].set_ylabel(with_unit("Im k(σ)/k(0)", "1"))
+    axes[1].set_xlabel(with_unit("σ/ω", "1"))
+    axes[0].set_title(title_of(title or subject(curve.body, curve.rheology), "tidal Love number k(σ)"))
     axes[0].legend()
     return axes
 
 
-def sweep_plot(result, ax=None):
-    """x_la and x_dw (FLL and NDFW, numeric and closed form) against the swept parameter."""
+def sweep_plot(result, ax=None, *, unit: str | None = None, title: str | None = None):
+    """x_la and x_dw (FLL and NDFW, numeric and closed form) against the swept parameter.
+
+    ``unit``: of the parameter (default the known unit of a body-level name, see
+    :data:`freqlib.plotting.labels.PARAMETER_UNITS`); ``title``: the figure's subject (default the
+    body and rheology of the sweep).
+    """
     from freqlib.freemodes.sweep import SweepResult
 
     check_type("result", result, SweepResult, "a SweepResult (freqlib.sweep_modes)")
@@ -57,19 +72,24 @@ def sweep_plot(result, ax=None):
             a.plot(result.values, result.x(name, formula=True), ":", label=f"{label} (eq charpf)")
     if result.values.min() > 0 and result.values.max() / result.values.min() > 10:
         a.set_xscale("log")
-    a.set_xlabel(result.param)
-    a.set_ylabel("x = σ/ω - 1")
-    a.legend()
+    a.set_xlabel(parameter_label(result.param, unit))
+    a.set_ylabel(with_unit("x = σ/ω − 1", "1"))
+    a.set_title(title_of(title or subject(result.body, result.rheology), f"diurnal free modes against {result.param}"))
+    a.legend(fontsize=8)
+    readable_ticks(a)
     return axes
 
 
-def bode_plot(result, ax=None, *, output=None, input=None, modes=None, parametric_orders=(1, 2, 3)):
+def bode_plot(
+    result, ax=None, *, output=None, input=None, modes=None, parametric_orders=(1, 2, 3), title: str | None = None
+):
     """Bode plot of a :class:`freqlib.linear.response.FrequencyResponse`: magnitude and phase against χ/ω.
 
     Every (output, input) pair is drawn unless ``output``/``input`` select one.  ``modes`` (a
     :class:`freqlib.freemodes.modes.Modes`) marks the rotational eigenfrequencies (solid grey lines) and,
     as a second layer, the frequencies χ = 2σ0/j, j in ``parametric_orders``, where parametric
-    resonance can occur (dotted; seed Section "Parametric Resonances").  Returns the axes.
+    resonance can occur (dotted; seed Section "Parametric Resonances").  ``title``: the figure's
+    subject (default the body of ``result``).  Returns the axes.
     """
     from freqlib.linear.response import FrequencyResponse
 
@@ -84,42 +104,45 @@ def bode_plot(result, ax=None, *, output=None, input=None, modes=None, parametri
     ]
     for o, i in pairs:
         g = result.pair(o, i)
-        axes[0].loglog(x, np.abs(g), label=f"{o} / {i}{' (rigid)' if result.rigid else ''}")
+        unit = ratio_unit(o, i)
+        axes[0].loglog(x, np.abs(g), label=f"{o} / {i} [{unit}]{' (rigid)' if result.rigid else ''}")
         axes[1].semilogx(x, np.degrees(np.unwrap(np.angle(g))))
     if modes is not None:
+        marks = []
         for m in modes.rotational:
             f = abs(m.frequency) / result.omega
             if f > 0:
                 for a in axes:
                     a.axvline(f, color="0.5", lw=0.8)
-                axes[0].annotate(
-                    m.name.replace("_", " "),
-                    (f, 1),
-                    xycoords=("data", "axes fraction"),
-                    rotation=90,
-                    va="top",
-                    ha="right",
-                    fontsize=6,
-                    color="0.4",
-                )
+                marks.append((f, m.name.replace("_", " ")))
                 for j in parametric_orders:
                     for a in axes:
                         a.axvline(2 * f / j, color="tab:purple", lw=0.6, ls=":")
-    axes[0].set_ylabel("magnitude (output per input, SI)")
-    axes[1].set_ylabel("phase (deg)")
-    axes[1].set_xlabel("χ/ω")
+        axes[0].set_xlim(x.min(), x.max())  # the labels are placed in the final limits
+        vertical_labels(axes[0], [f for f, _ in marks], [t for _, t in marks])
+    units = {ratio_unit(o, i) for o, i in pairs}
+    axes[0].set_ylabel(with_unit("|G(iχ)|", units.pop() if len(units) == 1 else "SI, per legend"))
+    axes[1].set_ylabel(with_unit("phase", "deg"))
+    axes[1].set_xlabel(with_unit("χ/ω", "1"))
+    name = title or subject(result.body, None if result.rigid else "")
+    axes[0].set_title(
+        title_of(name, "frequency response" + (f" {pairs[0][0]} / {pairs[0][1]}" if len(pairs) == 1 else ""))
+    )
     axes[0].legend(fontsize=7)
     return axes
 
 
-def cassini_plot(results, param: str | None = None, ax=None, *, label: str = ""):
+def cassini_plot(
+    results, param: str | None = None, ax=None, *, label: str = "", unit: str | None = None, title: str | None = None
+):
     """The Cassini offsets (Figure Mercury).
 
     ``results``: a :class:`freqlib.cassini.offsets.CassiniResult`, or the
     :class:`~freqlib.cassini.offsets.OffsetsSweep` of :func:`freqlib.cassini.offsets.offsets_sweep`
     (or its pairs ``[(value, result), ...]``).  Left: the mean spin of the mantle projected on the
     orbital plane (arcmin; resonant bodies), with the rigid Cassini state; right (sweeps): δ_m1
-    and δ_m2 (arcsec) against the parameter.  ``ax``: two axes or ``None``.
+    and δ_m2 (arcsec) against the parameter, ``unit`` its unit (default the known unit of a
+    body-level name).  ``ax``: two axes or ``None``; ``title``: the figure's subject (default the body).
     """
     from freqlib.cassini.offsets import CassiniResult, OffsetsSweep
 
@@ -139,13 +162,14 @@ def cassini_plot(results, param: str | None = None, ax=None, *, label: str = "")
     sweep = not isinstance(results, CassiniResult)
     pairs: list = list(results) if sweep else [(None, results)]  # type: ignore[arg-type]
     if ax is None:
-        fig = Figure(figsize=(11, 4.2) if sweep else (5.5, 4.2), layout="constrained")
+        fig = Figure(figsize=(11, 4.6) if sweep else (5.5, 4.6), layout="constrained")
         axes = list(fig.subplots(1, 2 if sweep else 1, squeeze=False).ravel())
     else:
         axes = list(np.atleast_1d(ax))
         fig = axes[0].figure
     am, asec = np.degrees(1) * 60, np.degrees(1) * 3600
     g0 = pairs[0][1].guiding
+    name = title or subject(g0.body)
     a = axes[0]
     if g0.resonant:
         pts = np.array([orbit_plane_projection(r.guiding, r.direct) for _, r in pairs]) * am
@@ -153,17 +177,18 @@ def cassini_plot(results, param: str | None = None, ax=None, *, label: str = "")
         a.plot(pts[:, 0], pts[:, 1], "-" if sweep else "o", label=label or "mean spin of the mantle")
         a.plot(*pts[0], "k.", ms=6)
         a.plot(*rig, "o", color="red", ms=8, label="rigid Cassini state")
-        a.set_xlabel("e1 (arcmin)")
-        a.set_ylabel("e2 (arcmin)")
-        a.set_title(f"{g0.body}: mean spin on the orbital plane")
+        a.set_xlabel(with_unit("e1", "arcmin"))
+        a.set_ylabel(with_unit("e2", "arcmin"))
+        a.set_title("mean spin on the orbital plane" if sweep else title_of(name, "mean spin on the orbital plane"))
     else:
         d = np.array([[r.direct.delta_m1, r.direct.delta_m2] for _, r in pairs]) * asec
         a.plot(d[:, 0], d[:, 1], "-" if sweep else "o", label=label or "δ_m")
         a.plot(0, 0, "o", color="red", label="rigid Cassini state")
-        a.set_xlabel("δ_m1 (arcsec)")
-        a.set_ylabel("δ_m2 (arcsec)")
-        a.set_title(f"{g0.body}: mantle offset in K_pr")
+        a.set_xlabel(with_unit("δ_m1", "arcsec"))
+        a.set_ylabel(with_unit("δ_m2", "arcsec"))
+        a.set_title("mantle offset in K_pr" if sweep else title_of(name, "mantle offset in K_pr"))
     a.legend(fontsize=8)
+    readable_ticks(a)
     if sweep and len(axes) > 1:
         v = np.array([p for p, _ in pairs])
         b = axes[1]
@@ -171,7 +196,10 @@ def cassini_plot(results, param: str | None = None, ax=None, *, label: str = "")
         b.plot(v, [r.direct.delta_m2 * asec for _, r in pairs], "-", color="C0", label=f"δ_m2 {label}".strip())
         if v.min() > 0 and v.max() / v.min() > 10:
             b.set_xscale("log")
-        b.set_xlabel(param or "parameter")
-        b.set_ylabel("offset (arcsec)")
+        b.set_xlabel(parameter_label(param or "parameter", unit))
+        b.set_ylabel(with_unit("offset", "arcsec"))
+        b.set_title(f"mantle offset against {param or 'the parameter'}")
         b.legend(fontsize=8)
+        readable_ticks(b)
+        fig.suptitle(f"{name}: Cassini state along a sweep of {param or 'a parameter'}")
     return axes

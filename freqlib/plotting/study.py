@@ -3,7 +3,9 @@
 One grid axis: a line per quantity against the axis; two or more: a map of each quantity over
 the first two axes (the others at their first value); samples: a histogram of each quantity and,
 with two or more quantities, their corner plot (pairwise scatter).  At most ``max_quantities``
-quantities are drawn.  Imports matplotlib.
+quantities are drawn.  Every axis is labelled with its unit (``[1]`` when dimensionless), the
+figure titled with the study's body and rheology.  Imports matplotlib (no pyplot: a
+:class:`matplotlib.figure.Figure`, as the other plots).
 """
 
 from __future__ import annotations
@@ -12,23 +14,26 @@ import json
 
 import numpy as np
 
+from freqlib.plotting.labels import power_of_ten, readable_ticks, subject, title, with_unit
+
 
 def _label(ds, name: str) -> str:
-    unit = ds[name].attrs.get("units", "")
-    return f"{name} [{unit}]" if unit and unit != "1" else name
+    return with_unit(name, ds[name].attrs.get("units") or "1")
+
+
+def _title(ds, what: str) -> str:
+    return title(subject(str(ds.attrs.get("body", "")), ds.attrs.get("rheology") or ""), what)
 
 
 def plot_study(ds, *, max_quantities: int = 4):
     """(figure, axes) of a study (module docstring)."""
-    import matplotlib
-
-    matplotlib.use("Agg", force=False)
-    import matplotlib.pyplot as plt
+    from matplotlib.figure import Figure
 
     names = json.loads(ds.attrs["quantities"])[:max_quantities]
     grid = [d for d in ds[names[0]].dims if d != "sample"]
     if "sample" not in ds.dims:
-        fig, axes = plt.subplots(len(names), 1, figsize=(6, 2.6 * len(names)), squeeze=False)
+        fig = Figure(figsize=(6, 2.6 * len(names) + 0.4), layout="constrained")
+        axes = fig.subplots(len(names), 1, squeeze=False)
         for ax, n in zip(axes[:, 0], names):
             da = ds[n]
             if len(grid) == 1:
@@ -44,12 +49,23 @@ def plot_study(ds, *, max_quantities: int = 4):
                 fig.colorbar(m, ax=ax, label=_label(ds, n))
                 ax.set_xlabel(_label(ds, grid[1]))
                 ax.set_ylabel(_label(ds, grid[0]))
-        fig.tight_layout()
+        readable_ticks(*axes.ravel())
+        fig.suptitle(_title(ds, f"study over {', '.join(grid)}"), fontsize=10)
         return fig, axes
     k = len(names)
-    fig, axes = plt.subplots(k, k, figsize=(2.6 * k + 1, 2.6 * k + 1), squeeze=False)
+    fig = Figure(figsize=(2.6 * k + 1, 2.6 * k + 1.3), layout="constrained")
+    axes = fig.subplots(k, k, squeeze=False)
     data = [np.asarray(ds[n].values, dtype=float).ravel() for n in names]
     ok = np.all([np.isfinite(x) for x in data], axis=0)
+    labels = []
+    for q, x in enumerate(data):  # a narrow spread about a large value: drawn as the deviation from
+        name, unit = names[q], ds[names[q]].attrs.get("units") or "1"  # the median; a power of ten in the label
+        c = float(np.median(x[ok])) if ok.any() else 0.0
+        if c != 0.0 and np.ptp(x[ok]) < 1e-3 * abs(c):
+            data[q], name = x - c, f"{name} − {c:.6g}"
+        factor, unit = power_of_ten(data[q][ok], unit)
+        data[q] = data[q] / factor
+        labels.append(with_unit(name, unit))
     for i in range(k):
         for j in range(k):
             ax = axes[i, j]
@@ -64,8 +80,14 @@ def plot_study(ds, *, max_quantities: int = 4):
             ax.tick_params(labelsize=6)
             if i == k - 1:
                 ax.tick_params(axis="x", labelrotation=30)
-                ax.set_xlabel(_label(ds, names[j]), fontsize=7)
+                ax.set_xlabel(labels[j], fontsize=7)
+            else:
+                ax.tick_params(labelbottom=False)  # inner panels share the bottom row's labels
             if j == 0 and i > 0:
-                ax.set_ylabel(_label(ds, names[i]), fontsize=7)
-    fig.tight_layout()
+                ax.set_ylabel(labels[i], fontsize=7)
+            elif j > 0:
+                ax.tick_params(labelleft=False)
+    if k == 1:
+        axes[0, 0].set_ylabel(with_unit("samples per bin", "1"), fontsize=7)
+    fig.suptitle(_title(ds, f"{int(ds.sizes['sample'])} samples"), fontsize=10)
     return fig, axes

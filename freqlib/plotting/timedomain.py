@@ -18,14 +18,16 @@ def omega_path(run, which: str = "mm") -> np.ndarray:
     return w[:, :2] / np.linalg.norm(w, axis=1)[:, None]
 
 
-def run_plot(run, ax=None):
-    """The librations and the path of (ω1, ω2)/|ω| (module docstring); ``ax``: two axes or None.
-    Returns the two axes."""
+def run_plot(run, ax=None, *, title: str | None = None):
+    """The librations and the path of (ω1, ω2)/|ω| (module docstring); ``ax``: two axes or None;
+    ``title``: the figure's subject (default the body and rheology of the run).  Returns the two axes."""
     from freqlib.foundation.errors import check_type
     from freqlib.timedomain.run import TimeDomainRun
 
     check_type("run", run, TimeDomainRun, "a TimeDomainRun (freqlib.integrate)")
     from matplotlib.figure import Figure
+
+    from freqlib.plotting.labels import subject, with_unit
 
     if ax is None:
         a, b = Figure(figsize=(10, 4.5), layout="constrained").subplots(1, 2)
@@ -34,16 +36,19 @@ def run_plot(run, ax=None):
     years = run.t / YEAR
     for i in (1, 2, 3):
         a.plot(years, run.columns[f"alpha_m{i}"] / ARCSEC, lw=0.8, label=f"α_m{i}")
-    a.set_xlabel("t (yr)")
-    a.set_ylabel("arcsec")
+    a.set_xlabel(with_unit("t", "yr"))
+    a.set_ylabel(with_unit("α_m", "arcsec"))
     a.legend(fontsize=8)
-    a.set_title(f"{run.system.body.name}: librations about the guiding motion")
+    a.set_title("librations about the guiding motion")
     for which, col, lab in (("mm", "tab:blue", "ω_m"), ("Tm", "tab:red", "ω_T")):
         p = omega_path(run, which) * 1e4
         b.plot(p[:, 0], p[:, 1], color=col, lw=0.5, label=lab)
     b.set_aspect("equal", adjustable="datalim")
-    b.set_xlabel("ω_1/|ω| (×1e-4)")
-    b.set_ylabel("ω_2/|ω| (×1e-4)")
+    b.set_xlabel(with_unit("ω_1/|ω|", "10⁻⁴"))
+    b.set_ylabel(with_unit("ω_2/|ω|", "10⁻⁴"))
     b.legend(fontsize=8)
     b.set_title("path in the mantle frame")
+    system = run.system
+    rheology = None if system.rheology is None else (system.exact_rheology or system.rheology).name
+    a.figure.suptitle(f"{title or subject(system.body.name, rheology)}: time-domain run, {run.t[-1] / YEAR:.4g} yr")
     return [a, b]

@@ -176,7 +176,7 @@ def run_arguments(tally: Tally, n: int) -> None:
         def one(args):
             r = fuzzing.run(args)
             bad = contract_failure(r, args)
-            tally.add("cli arguments", name, outcome(r, bad), bad)
+            tally.add("cli arguments", args[0], outcome(r, bad), bad)
 
         one()
 

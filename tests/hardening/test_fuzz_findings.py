@@ -1,0 +1,88 @@
+"""What the long fuzz run found (docs/reliability.md, "What the fuzzing found"): each a traceback
+that escaped ``load_body``, reproduced from the failing input and now a one-line BodyFileError
+that names the file and the key."""
+
+import re
+import tomllib
+from importlib import resources
+
+import pytest
+import tomli_w
+
+import freqlib
+
+
+def _doc(name: str) -> dict:
+    return tomllib.loads((resources.files("freqlib.tables") / f"{name}.toml").read_text(encoding="utf-8"))
+
+
+def _refused(tmp_path, doc: dict, *names: str, overrides=None) -> str:
+    path = tmp_path / "body.toml"
+    path.write_text(tomli_w.dumps(doc), encoding="utf-8")
+    with pytest.raises(freqlib.BodyFileError) as info:
+        freqlib.load_body(str(path), overrides=overrides)
+    msg = str(info.value)
+    assert msg.startswith(str(path)) and "\n" not in msg, msg
+    for n in names:
+        assert n in msg, msg
+    return msg
+
+
+def test_a_section_given_as_a_number(tmp_path):
+    # 'gravity = 0.0' (a number where the table [gravity] was): TypeError "argument of type 'float'
+    # is not iterable" from _moment_ratio
+    doc = _doc("mercury")
+    doc["gravity"] = 0.0
+    _refused(tmp_path, doc, "[gravity]", "must be a table")
+
+
+def test_a_key_name_with_a_newline(tmp_path):
+    # a renamed key '2\n:x' made the "unknown top-level key" message two lines
+    doc = _doc("mercury")
+    doc["2\n:x"] = doc.pop("name")
+    _refused(tmp_path, doc, "2\\n:x", "unknown top-level key")
+
+
+@pytest.mark.parametrize("key", ["R_T", "k2", "C_T", "C_c", "EMRAT", "GM_EMB"])
+def test_inpop19a_divisors_must_be_positive(tmp_path, key):
+    # inpop19a.R_T = 0 (or k2 = 0): ZeroDivisionError in expand_inpop19a
+    doc = _doc("moon")
+    doc["inpop19a"][key]["value"] = 0.0
+    _refused(tmp_path, doc, f"inpop19a.{key}")
+
+
+def test_inpop19a_moment_in_range(tmp_path):
+    doc = _doc("moon")
+    doc["inpop19a"]["C20T"]["value"] = -1.0  # C_T + (2/3) C20T < 0
+    _refused(tmp_path, doc, "inpop19a.C_T", "outside (0, 2/3]")
+
+
+def test_a_radius_whose_cube_underflows(tmp_path):
+    # bulk.radius = 5e-324 m: R^3 = 0, ZeroDivisionError in love_scale (through load_rheology)
+    doc = _doc("mercury")
+    doc["bulk"]["radius"]["value"] = 5e-324
+    msg = _refused(tmp_path, doc, "bulk.radius", "nuclear density")
+    assert re.search(r"density of (inf|[0-9.e+]+) kg/m\^3", msg)
+
+
+def test_a_body_spinning_beyond_breakup(tmp_path):
+    # ω² R³/(G m) >= 1: the equator is not held by gravity (the model's figure is a small
+    # deformation of a sphere); Mercury's table has 1.0e-6, the Earth's 3.4e-3
+    doc = _doc("mercury")
+    doc["rotation"]["sidereal_period"] = {"value": 1.0, "unit": "min", "source": "fuzz finding"}
+    _refused(tmp_path, doc, "rotation", "breakup")
+    doc["rotation"]["sidereal_period"]["value"] = 120.0  # 2 h: ω² R³/(G m) = 0.03, a body that holds
+    path = tmp_path / "ok.toml"
+    path.write_text(tomli_w.dumps(doc), encoding="utf-8")
+    assert freqlib.load_body(str(path)).omega > 0
+
+
+def test_an_override_of_a_named_rheology_when_rheologies_is_not_a_table(tmp_path):
+    # rheologies = 1: AttributeError ("'int' object has no attribute 'get'") in _override_table;
+    # an override's error names the override (what the user typed), not the file
+    doc = _doc("mercury")
+    doc["rheologies"] = 1
+    path = tmp_path / "body.toml"
+    path.write_text(tomli_w.dumps(doc), encoding="utf-8")
+    with pytest.raises(freqlib.BodyFileError, match=r"^override 'rheologies.a.b': the table has no such section"):
+        freqlib.load_body(str(path), overrides={"rheologies.a.b": 1.0})
