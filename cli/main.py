@@ -20,6 +20,7 @@ from freqlib.cli.compare_librations import compare_librations
 from freqlib.cli.crosscheck import crosscheck
 from freqlib.cli.eig import eig
 from freqlib.cli.eig_sweep import eig_sweep
+from freqlib.cli.examples import epilog
 from freqlib.cli.forced import forced
 from freqlib.cli.info import info
 from freqlib.cli.integrate import integrate
@@ -102,6 +103,7 @@ COMMANDS = [
     invert,
 ]
 for _command in COMMANDS:
+    _command.epilog = _command.epilog or epilog(_command.name)  # cli/examples.py
     main.add_command(_command)
 
 

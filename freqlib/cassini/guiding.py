@@ -175,7 +175,8 @@ def guiding_motion(body: Body) -> GuidingMotion:
     theta = orbit.obliquity
     if not 0.0 < theta < MAX_OBLIQUITY:
         raise ParameterError(
-            f"body {show(body.name)}: orbit.obliquity must be in (0, pi/2) for the offsets, got {show(theta)} rad"
+            f"body {show(body.name)}: orbit.obliquity must be in (0, 90) deg for the offsets, "
+            f"got {math.degrees(theta):.6g} deg"
         )
     ssum = sum(nonresonant_strength(pm, w) for pm in orbit.point_masses)
     # eq pealeanalogue, ψ̇ (ω - ψ̇ cos θ) = -ᾱe ω² cos θ Σ s_β: the root that vanishes with Σ s_β

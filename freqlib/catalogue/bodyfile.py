@@ -314,7 +314,7 @@ def expand_inpop19a(doc: dict, reader: TomlReader) -> dict:
         raise reader.fail("inpop19a.C22c", "a triaxial core (C22c != 0) is not supported")
     # INPOP19a sets γ = 0; only γ + μ0 enters k(σ) and the linear dynamics, so the
     # equivalent Kelvin-Voigt has γ + μ0 = μ0(INPOP) and τ = τ_M (η = μ0(INPOP) τ_M).
-    rheologies = dict(out.get("rheologies", {}))
+    rheologies = dict(reader.table(out, "rheologies", required=False) or {})  # a number there: one line
     rheologies.setdefault(
         "inpop19a", {"model": "kelvin_voigt", "mu0_plus_gamma": q(mu0_inpop, "1/s2"), "tau": q(v["tau_M"], "s")}
     )
@@ -420,11 +420,16 @@ def _core(reader: TomlReader, doc: Mapping[str, Any], omega: float, moment: floa
             if radius is None:
                 raise reader.fail("core.kinematic_viscosity", "needs core.radius (η_c = ν / R_c^2)")
             eta_c = reader.quantity(tab, "core", k, "kinvisc", nonnegative=True) / radius**2
+    tilt = reader.quantity(tab, "core", "tilt", "angle", default=0.0, required=False)
+    if not -math.pi / 2 <= tilt <= math.pi / 2:  # the bound in the unit of the table, not in radians
+        value, unit = tab["tilt"]["value"], tab["tilt"].get("unit", "")
+        bound = {"deg": "90 deg", "arcmin": "5400 arcmin", "arcsec": "324000 arcsec"}.get(unit, "π/2 rad")
+        raise reader.fail("core.tilt", f"must be within ±{bound}, got {show(value)} {unit}".rstrip())
     return Core(
         fraction=fraction,
         flattening=reader.quantity(tab, "core", "flattening", "1", default=0.0, required=False),
         eta_c=eta_c,
-        tilt=reader.quantity(tab, "core", "tilt", "angle", default=0.0, required=False),
+        tilt=tilt,
         radius=radius,
     )
 
@@ -531,7 +536,14 @@ def build_body(doc: Mapping[str, Any], reader: TomlReader) -> Body:
         if not isinstance(tab, dict):
             raise reader.fail(f"rheologies.{rname}", "must be a table")
         named[rname] = parse_rheology(tab, f"rheologies.{rname}", reader, body)
-    tidal_coefficients(body)  # the guiding motion exists (eccentricity bound, obliquity, Peale): named by the file
+    tides = tidal_coefficients(
+        body
+    )  # the guiding motion exists (eccentricity bound, obliquity, Peale): named by the file
+    if not all(math.isfinite(c) for c in (tides.c1, tides.c2, tides.c3, tides.xi1, tides.xi2)):
+        raise reader.fail(
+            "orbit",
+            f"the tidal coefficients c1, c2, c3 = {tides.c1:.3g}, {tides.c2:.3g}, {tides.c3:.3g} are not finite",
+        )
     return body.replace(rheology=rheology, rheologies=named)
 
 
@@ -551,6 +563,8 @@ def _check_scales(reader: TomlReader, body: Body) -> None:
         raise reader.fail(
             "bulk.radius", f"with bulk.mass gives a mean density of {density:.3g} kg/m^3, above nuclear density"
         )
+    if not body.omega**2 > 1e-300:  # the tidal coefficients divide by ω² (c_j ∝ G m_p / (ω² a³))
+        raise reader.fail("rotation", f"the sidereal rate {body.omega:.3g} rad/s is so small that ω² underflows")
     spin = body.omega**2 * body.radius**3 / body.gm
     if not spin < 1.0:
         raise reader.fail(

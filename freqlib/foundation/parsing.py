@@ -22,7 +22,8 @@ from freqlib.foundation.units import accepted_units, to_si
 
 _NUMBER = r"[+-]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][+-]?[0-9]+)?"
 #: shorthands of the time units of freqlib.foundation.units ("" is seconds)
-TIME_ALIASES = {"": "s", "d": "day", "days": "day", "y": "yr"}
+#: a bare number is refused (issue 16: '--chandler-period 433' was read as 433 seconds)
+TIME_ALIASES = {"d": "day", "days": "day", "y": "yr"}
 
 
 def half_unit_of_last_digit(text: str) -> float:
@@ -52,6 +53,8 @@ def parse_duration(text: str, name: str = "duration") -> tuple[float, float]:
             f"{name}: {text!r}: give a number and a unit (s, min, h, d, yr), e.g. 433d",
         )
     factor = to_si(1.0, unit, "time")
+    if not float(m.group(1)) > 0:  # reported as typed (433d), not in seconds
+        raise ParameterError(f"{name} must be > 0, got {text.strip()}")
     return float(m.group(1)) * factor, half_unit_of_last_digit(m.group(1)) * factor
 
 

@@ -40,9 +40,17 @@ def body_setter(param: str):
         "f0": body_with_f0,
         "f_c": lambda b, v: b.with_core(flattening=v),
         "eta_c_over_omega": lambda b, v: b.with_core(eta_c=v * b.omega),
-        "core_tilt_deg": lambda b, v: b.with_core(tilt=math.radians(v)),
+        "core_tilt_deg": lambda b, v: b.with_core(tilt=math.radians(_tilt_deg(v))),
     }
     return setters.get(param)
+
+
+def _tilt_deg(value: float) -> float:
+    """``core_tilt_deg`` checked in the degrees it is given in (the core record's bound is
+    [-π/2, π/2] rad: its message would show radians to a user who typed degrees)."""
+    if not -90.0 <= value <= 90.0:
+        raise ParameterError(f"core_tilt_deg must be in [-90, 90] deg, got {show(value)} deg")
+    return value
 
 
 def body_with_f0(body: Body, f0: float) -> Body:

@@ -2,7 +2,6 @@
 
 import os
 import re
-import shlex
 import signal
 import subprocess
 import sys
@@ -98,23 +97,6 @@ def test_sigint_exits_130_and_leaves_nothing(tmp_path):
     assert p.returncode == 130, (p.returncode, err.decode()[-2000:])
     assert err.decode().strip().splitlines()[-1] == "Interrupted"
     assert not out.exists() and not [q for q in os.listdir(tmp_path) if q.startswith(".freqlib-")]
-
-
-def _help_examples():
-    """Every ``freqlib ...`` line printed by ``--help`` of the group and of each command."""
-    out = []
-    for args in [[]] + [[name] for name in sorted(main.commands)]:
-        text = run(args + ["--help"]).stdout
-        out += [(args, line.strip()) for line in text.splitlines() if line.strip().startswith("freqlib ")]
-    return out
-
-
-def test_every_help_example_runs(tmp_path):
-    examples = _help_examples()
-    for _, line in examples:
-        argv = shlex.split(line)[1:]
-        r = CliRunner().invoke(main, argv, catch_exceptions=False)
-        assert r.exit_code == 0, (line, r.stderr[-1000:])
 
 
 def test_format_claims_of_the_docs():

@@ -51,6 +51,14 @@ def test_inpop19a_divisors_must_be_positive(tmp_path, key):
     _refused(tmp_path, doc, f"inpop19a.{key}")
 
 
+def test_named_rheologies_given_as_a_number_beside_inpop19a(tmp_path):
+    # 'rheologies = 1' in a table with [inpop19a]: TypeError "'int' object is not iterable" in
+    # expand_inpop19a (which adds the named rheology inpop19a)
+    doc = _doc("moon")
+    doc["rheologies"] = 1
+    _refused(tmp_path, doc, "[rheologies]", "must be a table")
+
+
 def test_inpop19a_moment_in_range(tmp_path):
     doc = _doc("moon")
     doc["inpop19a"]["C20T"]["value"] = -1.0  # C_T + (2/3) C20T < 0
@@ -75,6 +83,13 @@ def test_a_body_spinning_beyond_breakup(tmp_path):
     path = tmp_path / "ok.toml"
     path.write_text(tomli_w.dumps(doc), encoding="utf-8")
     assert freqlib.load_body(str(path)).omega > 0
+
+
+def test_a_rotation_so_slow_that_omega_squared_underflows(tmp_path):
+    # rotation.sidereal_period = 1e300 day: ω² = 0, ZeroDivisionError in nonresonant_strength
+    doc = _doc("earth")
+    doc["rotation"]["sidereal_period"]["value"] = 1e300
+    _refused(tmp_path, doc, "rotation", "ω² underflows")
 
 
 def test_an_override_of_a_named_rheology_when_rheologies_is_not_a_table(tmp_path):

@@ -166,3 +166,44 @@ def test_orbit_errors_name_the_file(write):
     with pytest.raises(freqlib.FreqlibError) as info:
         freqlib.load_body(path)
     assert str(info.value).startswith(path) and "obliquity" in str(info.value)
+
+
+# --------------------------------------------------------------------------- calibrate without σ
+def test_calibrate_without_sigma_gives_no_covariance(earth):
+    # the last row: observables built without σ got σ = their target, and the reported covariance
+    # (σ of μ0 ≈ 1300 for μ0 ≈ 495) meant nothing; now no covariance unless every observable has σ
+    import json
+
+    from freqlib.calibration.fit import ObservedLove, ObservedPeriod, ObservedQ, calibrate
+    from freqlib.foundation.constants import DAY
+
+    k = 0.2803 - 0.01944j  # seed Table 1 caption
+    with_sigma = [
+        ObservedPeriod(433 * DAY, sigma=0.5 * DAY),
+        ObservedQ(127, sigma=0.5),
+        ObservedLove(k, None, 5e-5 + 5e-6j),
+    ]
+    without = [ObservedPeriod(433 * DAY), ObservedQ(127), ObservedLove(k)]
+    one_missing = [*with_sigma[:2], ObservedLove(k)]
+    for obs in (without, one_missing):
+        r = calibrate(earth, "maxwell", obs, method="formula")
+        assert r.covariance is None
+        assert all(v is None for v in r.standard_deviations.values())
+        d = json.loads(json.dumps(r.to_dict()))
+        assert d["covariance"]["matrix"] is None
+    r = calibrate(earth, "maxwell", with_sigma, method="formula")
+    assert r.covariance is not None
+    sd, mu0 = r.standard_deviations["mu0_over_omega2"], r.parameters["mu0_over_omega2"]
+    assert sd is not None and 0.0 < sd < mu0  # a σ from the inputs' rounding, not one equal to the targets
+
+
+def test_calibrate_period_without_unit_is_refused():
+    # 'calibrate earth --rheology kv --chandler-period 433' (no unit) was read as 433 seconds
+    from click.testing import CliRunner
+
+    from freqlib.cli.main import main
+
+    r = CliRunner().invoke(main, ["calibrate", "earth", "--rheology", "kv", "--chandler-period", "433"])
+    lines = r.stderr.strip().splitlines()
+    assert r.exit_code == 2 and len(lines) == 1, r.stderr
+    assert "--chandler-period" in lines[0] and "give a number and a unit" in lines[0], lines[0]
