@@ -102,6 +102,12 @@ def bode_plot(
         for i in result.inputs
         if (output is None or o == output) and (input is None or i == input)
     ]
+    coupled = [(o, i) for o, i in pairs if np.any(np.abs(result.pair(o, i)) > 0)]  # |G| = 0: nothing on a log axis
+    if pairs and not coupled:
+        raise ParameterError(
+            f"nothing to draw: {', '.join(f'{o} / {i}' for o, i in pairs)} is zero at every frequency (no coupling)"
+        )
+    pairs = coupled
     for o, i in pairs:
         g = result.pair(o, i)
         unit = ratio_unit(o, i)

@@ -143,7 +143,7 @@ def _api_figures():
     r = freqlib.sweep_modes(lambda v: moon.with_core(flattening=v), [1e-4, 2e-4, 3e-4], param="f_c")
     yield "sweep_plot", "moon", freqlib.sweep_plot(r)
     resp = freqlib.frequency_response(model, np.geomspace(1e-2, 10, 60) * enceladus.omega)
-    yield "bode_plot", "enceladus", freqlib.bode_plot(resp, output="alpha_m3", input="c22")
+    yield "bode_plot", "enceladus", freqlib.bode_plot(resp, output="alpha_m3", input="s22")
     yield "bode_plot (all pairs)", "enceladus", freqlib.bode_plot(resp, output="alpha_m3")
     yield "cassini_plot", "mercury", freqlib.cassini_plot(freqlib.cassini_offsets(freqlib.libration_model(mercury)))
     yield "compare_plot", "enceladus", freqlib.compare_plot(freqlib.compare(enceladus))
@@ -172,3 +172,12 @@ def test_the_checker_fails_a_bad_figure():
     assert "x label 'time' gives no unit" in problems
     assert "cut by the edge" in problems
     assert "overlaps" in problems
+
+
+def test_bode_plot_of_an_uncoupled_pair_is_refused(enceladus):
+    # alpha_m3 does not respond to c22 (|G| = 0 at every frequency): the log axes were left empty
+    resp = freqlib.frequency_response(
+        freqlib.libration_model(enceladus), np.geomspace(1e-2, 10, 20) * enceladus.omega, ["c22"], ["alpha_m3"]
+    )
+    with pytest.raises(freqlib.FreqlibError, match="nothing to draw: alpha_m3 / c22 is zero"):
+        freqlib.bode_plot(resp)
