@@ -304,7 +304,9 @@ def expand_inpop19a(doc: dict, reader: TomlReader) -> dict:
         )
     ioc = v["C_c"] + 2.0 / 3.0 * v["C20c"]  # I∘c/(M R_T^2)
     kc_over_io = v["kc_over_C_T"] * v["C_T"] / io  # k̄_c = k_c / I∘T  (s^-1)
-    mu0_inpop = 3.0 * gm * io / (v["R_T"] ** 3 * v["k2"])  # μ0 of INPOP19a (with γ = 0)
+    mu0_inpop = 3.0 * gm * io / (v["R_T"] * v["R_T"] * v["R_T"] * v["k2"])  # μ0 of INPOP19a (with γ = 0)
+    if not 0.0 < mu0_inpop < math.inf:  # (R_T ** 3 raised OverflowError for R_T = 1e308 m)
+        raise reader.fail("inpop19a.R_T", f"with GM_EMB, C_T and k2 gives μ0 = 3 G M I∘/(R_T^3 k2) = {mu0_inpop:.3g}")
     out = dict(doc)
     del out["inpop19a"]
     out["bulk"] = {"gm": q(gm, "m3/s2"), "radius": q(v["R_T"], "m"), "moment": q(io)}
@@ -558,14 +560,15 @@ def _check_scales(reader: TomlReader, body: Body) -> None:
     small deformation of a sphere; beyond 1 the surface would fly off)."""
     from freqlib.foundation.constants import G
 
-    density = 3.0 * body.gm / (4.0 * math.pi * G * body.radius**3) if body.radius**3 > 0 else math.inf
+    cube = body.radius * body.radius * body.radius  # inf, not OverflowError (radius**3), for R = 1e308 m
+    density = 3.0 * body.gm / (4.0 * math.pi * G * cube) if cube > 0 else math.inf
     if not density < NUCLEAR_DENSITY:
         raise reader.fail(
             "bulk.radius", f"with bulk.mass gives a mean density of {density:.3g} kg/m^3, above nuclear density"
         )
     if not body.omega**2 > 1e-300:  # the tidal coefficients divide by ω² (c_j ∝ G m_p / (ω² a³))
         raise reader.fail("rotation", f"the sidereal rate {body.omega:.3g} rad/s is so small that ω² underflows")
-    spin = body.omega**2 * body.radius**3 / body.gm
+    spin = body.omega**2 * cube / body.gm
     if not spin < 1.0:
         raise reader.fail(
             "rotation",

@@ -73,6 +73,16 @@ def test_a_radius_whose_cube_underflows(tmp_path):
     assert re.search(r"density of (inf|[0-9.e+]+) kg/m\^3", msg)
 
 
+def test_huge_radii(tmp_path):
+    # inpop19a.R_T = 1e308 m: OverflowError from R_T ** 3 (the long run); bulk.radius = 1e308 m
+    doc = _doc("moon")
+    doc["inpop19a"]["R_T"] = {"value": 1e308, "unit": "m", "source": "fuzz finding"}
+    _refused(tmp_path, doc, "inpop19a.R_T", "μ0")
+    doc = _doc("mercury")
+    doc["bulk"]["radius"] = {"value": 1e308, "unit": "m", "source": "fuzz finding"}
+    _refused(tmp_path, doc)  # refused (here: the Sun inside the body), not an OverflowError
+
+
 def test_a_body_spinning_beyond_breakup(tmp_path):
     # ω² R³/(G m) >= 1: the equator is not held by gravity (the model's figure is a small
     # deformation of a sphere); Mercury's table has 1.0e-6, the Earth's 3.4e-3
