@@ -33,6 +33,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import TypedDict
 
 import numpy as np
 
@@ -84,9 +85,18 @@ def nominal_inertia(body: Body) -> np.ndarray:
     return 1.0 - nominal_deformation(body)
 
 
+class EllipticitiesDict(TypedDict):
+    alpha: float
+    beta: float
+    gamma: float
+    alpha_e: float
+
+
 @dataclass(frozen=True)
 class Ellipticities(Result):
     """Nominal ellipticity coefficients (Table frames2; exact ratios of Ī)."""
+
+    json_type = EllipticitiesDict  #: the TypedDict of ``to_dict()`` (its JSON Schema)
 
     alpha: float  #: ᾱ = (Ī3 - Ī2)/Ī1
     beta: float  #: β̄ = (Ī3 - Ī1)/Ī2

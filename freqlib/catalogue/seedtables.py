@@ -16,13 +16,15 @@ Each row carries the seed's printed values and the relative differences.
 from __future__ import annotations
 
 import math
-from typing import Any
+from dataclasses import dataclass
+from typing import Any, TypedDict
 
 from freqlib.bodies.derived import gravitational_modulus, inertial_radius, stokes_to_deformation
 from freqlib.bodies.records import Body
 from freqlib.catalogue.bodyfile import load_body
 from freqlib.foundation.constants import G
 from freqlib.foundation.errors import BodyFileError
+from freqlib.foundation.results import Result
 from freqlib.foundation.units import to_si
 from freqlib.rheology.love import kelvin_voigt_from_love, love_from_modulus_and_q
 from freqlib.tides.prestress import prestress_deformation_norm
@@ -121,3 +123,50 @@ def seed_table_rows(names: list[str] | None = None) -> list[dict[str, Any]]:
         if "table1" in body.seed and "table2" in body.seed:
             rows.append(table_row(body))
     return rows
+
+
+class ColumnsDict(TypedDict):
+    """One value per column of :data:`COLUMNS` (null: the seed prints none)."""
+
+    RI_over_R: float
+    kf: float
+    T_gamma_hours: float
+    T_mu0_hours: float
+    inv_eta_s: float
+    tau_min: float
+    B_minus_B0: float
+    mu_mol_GPa: float
+    eta_mol_Pa_s: float
+
+
+class SeedTableRowDict(ColumnsDict):
+    """A row of :func:`table_row`: freqlib's columns, the seed's printed values, their relative differences."""
+
+    body: str
+    seed: ColumnsDict
+    rel_diff: ColumnsDict
+
+
+class SeedTablesDict(TypedDict):
+    rows: list[SeedTableRowDict]
+
+
+@dataclass(frozen=True)
+class SeedTables(Result):
+    """The seed's Tables 1-2 recomputed (:func:`seed_tables`; ``freqlib tables``): rows of :func:`table_row`."""
+
+    rows: tuple[dict[str, Any], ...]
+
+    json_type = SeedTablesDict  #: the TypedDict of ``to_dict()`` (its JSON Schema)
+
+    def table_rows(self) -> list[list[Any]]:
+        """(body, column, freqlib, seed, relative difference) per body and column of :data:`COLUMNS`."""
+        return [[r["body"], c, r[c], r["seed"][c], r["rel_diff"][c]] for r in self.rows for c in COLUMNS]
+
+    def to_dict(self) -> dict:
+        return {"rows": list(self.rows)}
+
+
+def seed_tables(names: list[str] | None = None) -> SeedTables:
+    """:func:`seed_table_rows` as a :class:`SeedTables` result."""
+    return SeedTables(tuple(seed_table_rows(names)))

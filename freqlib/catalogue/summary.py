@@ -1,14 +1,14 @@
 """A body's parameters and derived quantities in one record (``freqlib show``).
 
 :func:`body_summary` returns a list of :class:`Quantity` (key, value, unit,
-seed reference); :func:`summary_dict` the same as a flat dict keyed as the
-JSON of ``freqlib show`` (docs/cli.md).
+seed reference); :func:`summarize_body` the same as a :class:`BodySummary`, whose ``to_dict()``
+(:func:`summary_dict`) is the flat dict of the JSON of ``freqlib show`` (docs/cli.md).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, NotRequired, TypedDict
 
 from freqlib.bodies import derived as d
 from freqlib.bodies.records import Body
@@ -18,12 +18,21 @@ from freqlib.rheology.love import compliance_at_zero
 from freqlib.tides.coefficients import precession_rate, solve_peale, tidal_coefficients
 
 
+class QuantityDict(TypedDict):
+    key: str
+    value: Any  #: a number, a name, or the Cassini state (an integer)
+    unit: str
+    reference: str
+
+
 @dataclass(frozen=True)
 class Quantity(Result):
     key: str
     value: Any
     unit: str
     reference: str
+
+    json_type = QuantityDict  #: the TypedDict of ``to_dict()`` (its JSON Schema)
 
 
 def body_summary(body: Body, rheology=None) -> list[Quantity]:
@@ -89,17 +98,89 @@ def body_summary(body: Body, rheology=None) -> list[Quantity]:
     return q
 
 
+class BodySummaryDict(TypedDict):
+    """The JSON of ``freqlib show``: the keys of :func:`body_summary` (SI units in their names)."""
+
+    name: str
+    omega_rad_per_s: float
+    sidereal_period_days: float
+    mass_kg: float
+    radius_m: float
+    moment: float
+    inertial_radius_m: float
+    RI_over_R: float
+    f0: float
+    core_fraction: float
+    mantle_fraction: float
+    B11: float
+    B22: float
+    B33: float
+    alpha: float
+    beta: float
+    gamma: float
+    alpha_e: float
+    f_c: float
+    core_tilt_rad: float
+    eta_c_per_s: float
+    eta_c_over_omega: float
+    kc_over_Io_per_s: float
+    penetration_depth_m: float
+    gravitational_modulus_per_s2: float
+    kf: float
+    c1: float
+    c2: float
+    c3: float
+    xi1: float
+    xi2: float
+    theta_g_rad: float
+    chi_p_rad: float
+    psidot_rad_per_s: float
+    precession_period_years: float
+    #: a body in a spin-orbit resonance whose orbit precesses: its Cassini state (eq peale)
+    cassini_obliquity_rad: NotRequired[float]
+    cassini_theta_g_rad: NotRequired[float]
+    cassini_state: NotRequired[int]
+    C0: float
+    tau_s: float
+    tau_omega: float
+    #: ``name`` and the rheology's nondimensional parameters (they depend on the rheology)
+    rheology: dict[str, str | float]
+    source: str
+
+
+@dataclass(frozen=True)
+class BodySummary(Result):
+    """A body's parameters and derived quantities (:func:`summarize_body`; ``freqlib show``)."""
+
+    source: str  #: the table the body was read from
+    quantities: tuple[Quantity, ...]
+
+    json_type = BodySummaryDict  #: the TypedDict of ``to_dict()`` (its JSON Schema)
+
+    def __iter__(self):
+        return iter(self.quantities)
+
+    def to_dict(self) -> dict:
+        """``{key: value}``, with the rheology's parameters nested under ``rheology``."""
+        out: dict[str, Any] = {}
+        rheo: dict[str, Any] = {}
+        for item in self.quantities:
+            if item.key.startswith("rheology."):
+                rheo[item.key.split(".", 1)[1]] = item.value
+            elif item.key == "rheology":
+                rheo["name"] = item.value
+            else:
+                out[item.key] = item.value
+        out["rheology"] = rheo
+        out["source"] = self.source
+        return out
+
+
+def summarize_body(body: Body, rheology=None) -> BodySummary:
+    """:func:`body_summary` as a :class:`BodySummary` (``freqlib show``)."""
+    return BodySummary(body.source, tuple(body_summary(body, rheology)))
+
+
 def summary_dict(body: Body, rheology=None) -> dict[str, Any]:
-    """:func:`body_summary` as ``{key: value}``, with rheology parameters nested."""
-    out: dict[str, Any] = {}
-    rheo: dict[str, Any] = {}
-    for item in body_summary(body, rheology):
-        if item.key.startswith("rheology."):
-            rheo[item.key.split(".", 1)[1]] = item.value
-        elif item.key == "rheology":
-            rheo["name"] = item.value
-        else:
-            out[item.key] = item.value
-    out["rheology"] = rheo
-    out["source"] = body.source
-    return out
+    """:func:`body_summary` as ``{key: value}``, with rheology parameters nested (JSON-native)."""
+    return summarize_body(body, rheology).to_dict()

@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import cmath
 from dataclasses import dataclass
+from typing import TypedDict
 
 from freqlib.bodies import derived
 from freqlib.bodies.records import Body, require_body
@@ -35,9 +36,27 @@ from freqlib.rheology.love import compliance, compliance_at_zero
 from freqlib.tides.coefficients import tidal_coefficients
 
 
+class ClosedFormsDict(TypedDict):
+    libration_in_longitude: complex | None
+    wobble: complex
+    free_libration_in_latitude: complex | None
+    nearly_diurnal_free_wobble: complex | None
+    core_spin_down: float | None
+    x_fll: complex | None
+    x_ndfw: complex | None
+    z: complex
+    y: complex | None
+    wobble_axis_ratio: float
+    longitude_beta_ratio: float | None
+    fll_core_mantle_ratio: float | None
+    ndfw_core_mantle_ratio: float | None
+
+
 @dataclass(frozen=True)
 class ClosedForms(Result):
     """Closed-form eigenvalues (rad/s) and eigenvector ratios."""
+
+    json_type = ClosedFormsDict  #: the TypedDict of ``to_dict()`` (its JSON Schema)
 
     libration_in_longitude: complex | None
     wobble: complex

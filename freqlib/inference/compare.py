@@ -12,6 +12,7 @@ skipped.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import NotRequired, TypedDict
 
 from freqlib.bodies.records import Body, require_body
 from freqlib.catalogue.observations import ObservationSet, load_observations
@@ -21,9 +22,37 @@ from freqlib.inference.predict import Predictor
 from freqlib.rheology.base import require_rheology
 
 
+class CompareRowDict(TypedDict):
+    kind: str
+    name: str
+    observed: float
+    sigma: float
+    unit: str
+    predicted: float | None
+    predicted_formula: float | None
+    z: float | None
+    source: str
+    reason: str | None
+    #: an asymmetric uncertainty
+    sigma_plus: NotRequired[float]
+    sigma_minus: NotRequired[float]
+
+
+class CompareResultDict(TypedDict):
+    body: str
+    observations: str
+    rheology: str
+    rows: list[CompareRowDict]
+    chi2: float
+    dof: int
+    unpredicted: int
+
+
 @dataclass(frozen=True)
 class CompareRow(Result):
     """One observation beside its prediction, in the observation's unit."""
+
+    json_type = CompareRowDict  #: the TypedDict of ``to_dict()`` (its JSON Schema)
 
     kind: str
     name: str
@@ -59,6 +88,8 @@ class CompareRow(Result):
 @dataclass(frozen=True)
 class CompareResult(Result):
     """The rows of :func:`compare`, χ² and the degrees of freedom."""
+
+    json_type = CompareResultDict  #: the TypedDict of ``to_dict()`` (its JSON Schema)
 
     body: str
     observations: str  #: the observation file's label

@@ -33,6 +33,7 @@ import math
 import os
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
+from typing import TypedDict
 
 import numpy as np
 
@@ -40,6 +41,7 @@ from freqlib.catalogue.bodyfile import load_body
 from freqlib.catalogue.observations import ObservationSet, load_observations
 from freqlib.catalogue.rheologyfile import resolve_rheology
 from freqlib.foundation.errors import ConvergenceError, FreqlibError, ParameterError, check_type
+from freqlib.foundation.results import Result
 from freqlib.inference.predict import Predictor
 from freqlib.inference.priors import Prior, parse_prior
 from freqlib.inference.sensitivities import table_entries
@@ -315,8 +317,41 @@ def _first_difference(a: str, b: str) -> str:
 
 
 # ----------------------------------------------------------------------------- result
+class ParameterSummaryDict(TypedDict):
+    path: str
+    unit: str
+    prior: str
+    map: float
+    median: float
+    ci68: list[float]
+    ci95: list[float]
+    autocorr_time: float
+    map_sigma: float
+
+
+class UnusedObservationDict(TypedDict):
+    name: str
+    reason: str
+
+
+class InversionResultDict(TypedDict):
+    body: str
+    parameters: list[ParameterSummaryDict]
+    observations: list[str]
+    unused_observations: list[UnusedObservationDict]
+    converged: bool
+    chain_length: int
+    walkers: int
+    convergence_rule: str
+    acceptance: float
+    map_chi2: float
+    correlation: list[list[float]]
+
+
 @dataclass(frozen=True)
-class ParameterSummary:
+class ParameterSummary(Result):
+    json_type = ParameterSummaryDict  #: the TypedDict of ``to_dict()`` (its JSON Schema)
+
     path: str
     unit: str
     prior: str
@@ -342,8 +377,10 @@ class ParameterSummary:
 
 
 @dataclass(frozen=True)
-class InversionResult:
+class InversionResult(Result):
     """The MAP, the posterior summary and the chain (see :func:`invert`)."""
+
+    json_type = InversionResultDict  #: the TypedDict of ``to_dict()`` (its JSON Schema)
 
     body: str
     parameters: tuple[ParameterSummary, ...]

@@ -23,6 +23,7 @@ import os
 import tomllib
 from collections.abc import Mapping
 from dataclasses import dataclass, field
+from typing import TypedDict
 
 import numpy as np
 
@@ -90,9 +91,43 @@ class ObservableSensitivity:
     dln: dict[str, float | None]  #: ∂ ln q / ∂ ln p (None where there is no prediction)
 
 
+class SensitivityParameterDict(TypedDict):
+    path: str
+    value: float
+    unit: str
+
+
+class ModeSensitivityDict(TypedDict):
+    """One mode; the derivatives keyed by the parameter's path, ∂λ as [re, im]."""
+
+    name: str
+    lambda_re_per_s: float
+    lambda_im_per_s: float
+    d_lambda: dict[str, list[float]]
+    d_lambda_fd: dict[str, list[float]]
+    dln_period: dict[str, float]
+    dln_damping: dict[str, float]
+
+
+class ObservableSensitivityDict(TypedDict):
+    name: str
+    kind: str
+    predicted: float | None
+    dln: dict[str, float]
+
+
+class SensitivityResultDict(TypedDict):
+    body: str
+    parameters: list[SensitivityParameterDict]
+    modes: list[ModeSensitivityDict]
+    observables: list[ObservableSensitivityDict]
+
+
 @dataclass(frozen=True)
 class SensitivityResult(Result):
     """∂λ of every rotational mode (analytic) and ∂ ln q/∂ ln p of modes and observables."""
+
+    json_type = SensitivityResultDict  #: the TypedDict of ``to_dict()`` (its JSON Schema)
 
     body: str
     parameters: tuple[tuple[str, float, str], ...]  #: (path, value, unit)

@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import TypedDict
 
 import numpy as np
 
@@ -30,9 +31,10 @@ from freqlib.bodies import derived
 from freqlib.bodies.records import Body
 from freqlib.foundation.constants import ARCSEC, DAY, G
 from freqlib.foundation.errors import ParameterError
+from freqlib.foundation.results import Result
 from freqlib.foundation.rotations import rot1, rot3
 from freqlib.linear.assembly import INPUT_NAMES, TIDAL_INPUTS
-from freqlib.linear.forced import ForcingSpectrum, Harmonic, forced_librations
+from freqlib.linear.forced import EphemerisInfoDict, ForcingSpectrum, Harmonic, forced_librations
 from freqlib.linear.model import libration_model
 from freqlib.linear.response import frequency_response
 from freqlib.tides.coefficients import tidal_coefficients
@@ -193,9 +195,45 @@ def ephemeris_forcing(
     )
 
 
+class LibrationTermDict(TypedDict):
+    output: str
+    argument: str
+    period_days: float
+    frequency_rad_per_s: float
+    ephemeris_amplitude_arcsec: float
+    ephemeris_phase_deg: float
+    ephemeris_sigma_arcsec: float
+    freqlib_amplitude_arcsec: float | None
+    freqlib_phase_deg: float | None
+    freqlib_sigma_arcsec: float | None
+    difference_arcsec: float | None
+    matched: bool | None
+
+
+class LibrationComparisonDict(TypedDict):
+    body: str
+    rheology: str
+    ephemeris: str | None
+    frame: str
+    time_origin: str
+    min_arcsec: float
+    target_arcsec: float
+    criterion: str
+    targets_matched: int
+    targets: int
+    longitude: list[LibrationTermDict]
+    latitude: list[LibrationTermDict]
+    terms: list[LibrationTermDict]
+    residual_rms_arcsec: dict[str, float]  #: per compared output (alpha_m1, alpha_m2, alpha_m3)
+    degree3: bool
+    forcing: EphemerisInfoDict
+
+
 @dataclass(frozen=True)
-class LibrationTerm:
+class LibrationTerm(Result):
     """One line of one output: DE421's and freqlib's y(t) = Re(Y e^{iχt}), t = 0 at J2000.0 TDB."""
+
+    json_type = LibrationTermDict  #: the TypedDict of ``to_dict()`` (its JSON Schema)
 
     output: str
     frequency: float  #: rad/s
@@ -238,7 +276,7 @@ class LibrationTerm:
 
 
 @dataclass(frozen=True)
-class LibrationComparison:
+class LibrationComparison(Result):
     """DE421's physical librations beside freqlib's forced librations (:func:`compare_librations`).
 
     ``terms``: one per line and output α_m1, α_m2, α_m3; ``latitude``: the circular components
@@ -247,6 +285,8 @@ class LibrationComparison:
     that are forced (a free line has no freqlib value; the static R of the F line is the Cassini
     state).
     """
+
+    json_type = LibrationComparisonDict  #: the TypedDict of ``to_dict()`` (its JSON Schema)
 
     body: str
     rheology: str

@@ -30,7 +30,7 @@ from __future__ import annotations
 import dataclasses
 import math
 from dataclasses import dataclass
-from typing import TypedDict
+from typing import Any, NotRequired, TypedDict
 
 import numpy as np
 
@@ -261,6 +261,53 @@ class ForcedLibrations(Result):
             "tol": self.tol,
             "harmonics": [t.to_dict() for t in self.terms],
         }
+
+
+class GuidingInfoDict(TypedDict):
+    precession_period_days: float
+    obliquity_deg: float
+    rotation_period_days: float
+
+
+class EphemerisInfoDict(TypedDict):
+    """What the forcing fitted to an ephemeris records (``EphemerisForcing.info``, docs/ephemeris.md)."""
+
+    ephemeris: str
+    start_jd_tdb: float
+    stop_jd_tdb: float
+    step_days: float
+    threshold: float
+    sun: bool
+    degree3: bool
+    lines: int
+    residual_rms_over_scale: list[float]
+    unexplained_peak_periods_days: list[float]
+    mean_minus_jbar_over_scale: list[float]
+    guiding: GuidingInfoDict
+
+
+class ForcedReportDict(ForcedLibrationsDict):
+    orbit: str  #: "keplerian" or the ephemeris ("de421")
+    forcing: NotRequired[EphemerisInfoDict]  #: the ephemeris forcing's record (an ephemeris orbit only)
+
+
+@dataclass(frozen=True)
+class ForcedReport(Result):
+    """The forced librations with the orbit that forces them (``freqlib forced``): ``orbit`` names
+    it ("keplerian": the table's precessing Keplerian orbit, :func:`orbital_forcing`; "de421": the
+    ephemeris, with its ``forcing`` record, docs/ephemeris.md)."""
+
+    orbit: str
+    librations: ForcedLibrations
+    forcing: dict[str, Any] | None = None  #: ``EphemerisForcing.info`` (None: a Keplerian orbit)
+
+    json_type = ForcedReportDict  #: the TypedDict of ``to_dict()`` (its JSON Schema)
+
+    def to_dict(self) -> dict:
+        d = {"orbit": self.orbit, **self.librations.to_dict()}
+        if self.forcing is not None:
+            d["forcing"] = self.forcing
+        return d
 
 
 FORCED_OUTPUTS = ("alpha_m3", "alpha_p3", "alpha_m1", "alpha_m2")

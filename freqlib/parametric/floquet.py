@@ -29,6 +29,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import TypedDict
 
 import numpy as np
 
@@ -204,9 +205,30 @@ def choose_steps(
         prev = cur
 
 
+class FloquetExponentDict(TypedDict):
+    name: str
+    model_eigenvalue: complex
+    exponent: complex | None
+    multiplier: complex
+
+
+class FloquetResultDict(TypedDict):
+    body: str
+    pump: str
+    chi_rad_per_s: float
+    period_s: float
+    steps: int
+    error_estimate_per_s: float
+    growth_rate_per_s: float
+    exponents: list[FloquetExponentDict]
+    warnings: list[str]
+
+
 @dataclass(frozen=True)
 class FloquetExponent(Result):
     """One Floquet exponent, continued from an eigenvalue of the constant-coefficient model."""
+
+    json_type = FloquetExponentDict  #: the TypedDict of ``to_dict()`` (its JSON Schema)
 
     name: str  #: label of the mode it continues from (freqlib.freemodes.modes)
     model_eigenvalue: complex  #: λ of the constant-coefficient model (rad/s)
@@ -222,6 +244,8 @@ class FloquetExponent(Result):
 @dataclass(frozen=True, eq=False)
 class FloquetResult(Result):
     """Floquet multipliers and exponents of a model under a pump (see :func:`floquet`)."""
+
+    json_type = FloquetResultDict  #: the TypedDict of ``to_dict()`` (its JSON Schema)
 
     body: str
     pump: Pump

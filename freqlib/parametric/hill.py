@@ -39,6 +39,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import TypedDict
 
 import numpy as np
 
@@ -173,6 +174,41 @@ def harmonic_balance(e, a, couplings: dict, forcing: dict, labels, freqs, *, sol
 
 
 # ---------------------------------------------------------------- the body's orbit
+class PeriodicTermDict(TypedDict):
+    period_days: float
+    frequency_rad_per_s: float
+    label: list[int]
+    output: str
+    amplitude_arcsec: float
+    phase_deg: float
+    periodic_amplitude_arcsec: float
+    periodic_phase_deg: float
+    difference_arcsec: float
+
+
+class PeriodicResponseDict(TypedDict):
+    body: str
+    rheology: str
+    method: str
+    mean_motion_rad_per_s: float
+    pericentre_rate_rad_per_s: float
+    threshold: float
+    harmonics_kept: int
+    unknowns: int
+    error_estimate: float
+    tol: float
+    min_arcsec: float
+    pump_harmonics: int
+    parametric: bool
+    deformation_torque: bool
+    outputs: list[str]
+    harmonics: list[PeriodicTermDict]
+
+
+class ForcedPeriodicDict(PeriodicResponseDict):
+    periodic_tol: float  #: the Hill solution's tolerance (``tol``: the forcing spectrum's)
+
+
 @dataclass(frozen=True)
 class PeriodicTerm(Result):
     """One harmonic of one output: y(t) = Re(Y e^{iχt}), periodic (Hill) and linear (LTI)."""
@@ -208,6 +244,8 @@ class PeriodicTerm(Result):
     def difference_arcsec(self) -> float:
         """|Y_periodic - Y_linear| (arcsec)."""
         return abs(self.periodic - self.linear) / ARCSEC
+
+    json_type = PeriodicTermDict  #: the TypedDict of ``to_dict()`` (its JSON Schema)
 
     def to_dict(self) -> dict:
         return {
@@ -251,6 +289,8 @@ class PeriodicResponse(Result):
             raise ParameterError(f"no {output} term of period {period_days:g} d")
         return min(best, key=lambda t: abs(t.period_days - period_days))
 
+    json_type = PeriodicResponseDict  #: the TypedDict of ``to_dict()`` (its JSON Schema)
+
     def to_dict(self) -> dict:
         return {
             "body": self.body,
@@ -270,6 +310,21 @@ class PeriodicResponse(Result):
             "outputs": list(self.outputs),
             "harmonics": [t.to_dict() for t in self.terms],
         }
+
+
+@dataclass(frozen=True)
+class ForcedPeriodic(Result):
+    """The periodic response beside the linear one, with the truncation of the orbit's forcing
+    spectrum (``freqlib forced --periodic``): ``to_dict()`` is the response's, its ``tol`` the
+    forcing spectrum's (as in ``freqlib forced``) and ``periodic_tol`` the Hill solution's."""
+
+    response: PeriodicResponse
+    forcing_tol: float  #: the forcing spectrum's truncation (``ForcingSpectrum.tol``)
+
+    json_type = ForcedPeriodicDict  #: the TypedDict of ``to_dict()`` (its JSON Schema)
+
+    def to_dict(self) -> dict:
+        return {**self.response.to_dict(), "tol": self.forcing_tol, "periodic_tol": self.response.tol}
 
 
 def _orbit_labels(spectrum, body):

@@ -30,6 +30,7 @@ import math
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field, replace
+from typing import NotRequired, TypedDict
 
 import numpy as np
 
@@ -56,6 +57,33 @@ DAMPING_PARAMETERS = {
 STATE_SETS = ("longitude", "polar")
 #: steps per period beyond which a column is accepted with its error estimate (reported)
 MAX_STEPS = 1 << 16
+
+
+class TongueRootDict(TypedDict):
+    name: str
+    j: int
+    sigma_rad_per_s: float
+    chi_rad_per_s: float
+
+
+class FloquetMapDict(TypedDict):
+    """``to_dict()`` of a :class:`FloquetMap`: the grid's rows are keyed by ``y_name``, "eps" or
+    one of :data:`DAMPING_PARAMETERS` (exactly one of the three keys is present)."""
+
+    body: str
+    pump: str
+    states: str
+    omega_rad_per_s: float
+    chi_over_omega: list[float]
+    eps: NotRequired[list[float]]
+    eta_c_over_omega: NotRequired[list[float]]
+    eta_over_omega: NotRequired[list[float]]
+    eps_fixed: float | None
+    growth_rate: list[list[float]]
+    tongues: list[TongueRootDict]
+    step_error_per_s: float
+    tol_over_omega: float
+    seconds: float
 
 
 @dataclass(frozen=True, eq=False)
@@ -91,6 +119,8 @@ class FloquetMap(Result):
     def tongue_roots(self) -> list[tuple[str, int, float]]:
         """(mode, j, χ/ω) of the tongue roots χ = 2σ0/j in the map's range."""
         return [(t["name"], t["j"], t["chi_rad_per_s"] / self.omega) for t in self.tongues]
+
+    json_type = FloquetMapDict  #: the TypedDict of ``to_dict()`` (its JSON Schema)
 
     def to_dict(self) -> dict:
         return {

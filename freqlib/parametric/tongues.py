@@ -31,6 +31,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import NotRequired, TypedDict
 
 import numpy as np
 
@@ -40,10 +41,66 @@ from freqlib.foundation.units import period_of
 from freqlib.freemodes.classify import linear_sum_assignment
 from freqlib.linear.model import LibrationModel
 from freqlib.parametric.floquet import TOL, choose_steps, floquet, propagate
+from freqlib.parametric.maps import FloquetMap, FloquetMapDict
 from freqlib.parametric.system import PeriodicSystem, Pump, invariant_blocks, orbital_pump, periodic_system
 
 #: H - 1 below this is not distinguished from rounding
 H_RESOLUTION = 1e-12
+
+
+class TongueDict(TypedDict):
+    name: str
+    j: int
+    sigma_rad_per_s: float
+    chi_lo_rad_per_s: float | None
+    chi_hi_rad_per_s: float | None
+    chi_center_rad_per_s: float
+    half_width_rad_per_s: float
+    resolved: bool
+    peak_rate_per_s: float
+    lifted: bool
+
+
+class ResonanceRowDict(TypedDict):
+    name: str
+    lambda_re_per_s: float
+    lambda_im_per_s: float
+    floquet_re_per_s: float | None
+    floquet_im_per_s: float | None
+    nearest_resonance_j: int | None
+    harmonic_rad_per_s: float | None
+    margin: float | None
+    margin_is_lower_bound: bool | None
+    tongue: TongueDict | None
+
+
+class ResonanceTableDict(TypedDict):
+    body: str
+    fundamental_rad_per_s: float
+    period_s: float
+    harmonics: int
+    frequency_error_rad_per_s: float
+    dropped_amplitude: float
+    growth_rate_per_s: float
+    modes: list[ResonanceRowDict]
+    warnings: list[str]
+
+
+class ParametricReportDict(TypedDict):
+    """``freqlib parametric``: the keys of the resonance table (absent for a body without a
+    spin-orbit resonance, whose ``modes`` is empty and ``warnings`` says why) and the map's."""
+
+    body: str
+    omega_rad_per_s: float
+    fundamental_rad_per_s: NotRequired[float]
+    period_s: NotRequired[float]
+    harmonics: NotRequired[int]
+    frequency_error_rad_per_s: NotRequired[float]
+    dropped_amplitude: NotRequired[float]
+    growth_rate_per_s: NotRequired[float]
+    modes: list[ResonanceRowDict]
+    warnings: list[str]
+    map: NotRequired[FloquetMapDict]
 
 
 @dataclass(frozen=True)
@@ -78,6 +135,8 @@ class Tongue(Result):
     def margin(self, chi: float) -> float:
         """|χ - chi_center| / half-width (a lower bound if the tongue is unresolved)."""
         return abs(chi - self.chi_center) / self.half_width
+
+    json_type = TongueDict  #: the TypedDict of ``to_dict()`` (its JSON Schema)
 
     def to_dict(self) -> dict:
         return {
@@ -227,6 +286,8 @@ class ResonanceRow(Result):
     tongue: Tongue | None
     margin: float | None
 
+    json_type = ResonanceRowDict  #: the TypedDict of ``to_dict()`` (its JSON Schema)
+
     def to_dict(self) -> dict:
         t = self.tongue
         return {
@@ -250,6 +311,8 @@ class ResonanceTable(Result):
     rows: tuple[ResonanceRow, ...]
     growth_rate: float  #: largest Floquet growth rate under the orbit (s^-1)
     warnings: tuple[str, ...] = ()
+
+    json_type = ResonanceTableDict  #: the TypedDict of ``to_dict()`` (its JSON Schema)
 
     def table_rows(self, omega: float) -> list[list]:
         """One row per mode: name, Re λ, Floquet Re, Floquet Im (s^-1), j, the harmonic's period (d),
@@ -285,6 +348,36 @@ class ResonanceTable(Result):
             "modes": [r.to_dict() for r in self.rows],
             "warnings": list(self.warnings),
         }
+
+
+@dataclass(frozen=True)
+class ParametricReport(Result):
+    """``freqlib parametric``: the resonance table under the body's own orbit
+    (:func:`parametric_resonances`; None for a body without a spin-orbit resonance) and the
+    stability map (:func:`~freqlib.parametric.maps.floquet_map`; None when none was asked)."""
+
+    body: str
+    omega: float  #: ω (rad/s)
+    resonances: ResonanceTable | None = None
+    map: FloquetMap | None = None
+
+    json_type = ParametricReportDict  #: the TypedDict of ``to_dict()`` (its JSON Schema)
+
+    @property
+    def warnings(self) -> list[str]:
+        if self.resonances is None:
+            return [f"{self.body} has no spin-orbit resonance: no orbital forcing table"]
+        return list(self.resonances.warnings)
+
+    def to_dict(self) -> dict:
+        d: dict = {"body": self.body, "omega_rad_per_s": self.omega}
+        if self.resonances is not None:
+            d.update(self.resonances.to_dict())
+        else:
+            d.update(modes=[], warnings=self.warnings)
+        if self.map is not None:
+            d["map"] = self.map.to_dict()
+        return d
 
 
 def parametric_resonances(

@@ -11,8 +11,11 @@ variance decomposition, which is what the "dominant" input reports (docs/studies
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import NotRequired, TypedDict
 
 import numpy as np
+
+from freqlib.foundation.results import Result
 
 
 def _rank(a: np.ndarray) -> np.ndarray:
@@ -21,8 +24,38 @@ def _rank(a: np.ndarray) -> np.ndarray:
     return rankdata(a)
 
 
+class QuantitySummaryDict(TypedDict):
+    unit: str
+    n: int
+    mean: float | None
+    std: float | None
+    q025: float | None
+    q50: float | None
+    q975: float | None
+    min: float | None
+    max: float | None
+    #: with sampled inputs: Spearman's rho per input path, its share of sum rho^2, the dominant input
+    rank_correlation: NotRequired[dict[str, float | None]]
+    rho2_share: NotRequired[dict[str, float | None]]
+    dominant: NotRequired[str | None]
+
+
+class StudySummaryDict(TypedDict):
+    points: int
+    computed: int
+    failed: int
+    partial: int
+    seconds: float
+    out: str | None
+    workers: int
+    sampled_inputs: list[str]
+    summary: dict[str, QuantitySummaryDict]  #: keyed by the quantity's name
+
+
 @dataclass(frozen=True)
-class QuantitySummary:
+class QuantitySummary(Result):
+    json_type = QuantitySummaryDict  #: the TypedDict of ``to_dict()`` (its JSON Schema)
+
     name: str
     unit: str
     n: int
@@ -73,8 +106,10 @@ def summarize_arrays(values: np.ndarray, inputs: dict[str, np.ndarray], name: st
 
 
 @dataclass(frozen=True)
-class StudySummary:
+class StudySummary(Result):
     """The JSON of ``freqlib study``: points, failures, time, output, and per-quantity statistics."""
+
+    json_type = StudySummaryDict  #: the TypedDict of ``to_dict()`` (its JSON Schema)
 
     points: int
     computed: int

@@ -23,6 +23,7 @@ from __future__ import annotations
 import functools
 import math
 from dataclasses import dataclass
+from typing import TypedDict
 
 import numpy as np
 
@@ -33,9 +34,30 @@ from freqlib.foundation.results import Result
 from freqlib.tides.hansen import hansen
 
 
+class TidalCoefficientsDict(TypedDict):
+    c1: float
+    c2: float
+    c3: float
+    xi1: float
+    xi2: float
+    theta_g: float | None
+    chi_p: float | None
+
+
+class CassiniStateDict(TypedDict):
+    chi_p: float
+    theta_g: float
+    state: int
+    roots: list[float]
+    precession_rate: float
+    phidot: float
+
+
 @dataclass(frozen=True)
 class TidalCoefficients(Result):
     """c1, c2, c3 of eq Jd3 and ξ1, ξ2 of eq xi, with the angles used."""
+
+    json_type = TidalCoefficientsDict  #: the TypedDict of ``to_dict()`` (its JSON Schema)
 
     c1: float
     c2: float
@@ -49,6 +71,8 @@ class TidalCoefficients(Result):
 @dataclass(frozen=True)
 class CassiniState(Result):
     """Solution of Peale's equation (eq peale) by the seed's rule."""
+
+    json_type = CassiniStateDict  #: the TypedDict of ``to_dict()`` (its JSON Schema)
 
     chi_p: float  #: obliquity to the orbit normal, >= 0 (rad)
     theta_g: float  #: inclination of e3 of K_g to the invariable plane (rad)

@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import TypedDict
 
 import numpy as np
 
@@ -51,6 +52,32 @@ MAIN_FRACTION = 0.05
 RESOLVABLE = 3e-3
 
 
+class CheckDict(TypedDict):
+    name: str
+    linear: float
+    timedomain: float
+    rel_err: float
+    tolerance: float | None
+    passed: bool | None
+    unit: str
+    note: str
+    periodic: float | None
+    periodic_rel_err: float | None
+    periodic_tolerance: float | None
+
+
+class CrossCheckRowDict(CheckDict):
+    kind: str  #: "free mode", "synthetic tide" or "orbit"
+
+
+class CrossCheckDict(TypedDict):
+    body: str
+    rheology: str
+    free_modes: list[CrossCheckRowDict]
+    forced: list[CrossCheckRowDict]
+    all_passed: bool
+
+
 @dataclass(frozen=True)
 class Check(Result):
     name: str
@@ -72,6 +99,8 @@ class Check(Result):
         checks = [(e, t) for e, t in pairs if t is not None]
         return None if not checks else all(e is not None and e <= t for e, t in checks)
 
+    json_type = CheckDict  #: the TypedDict of ``to_dict()`` (its JSON Schema)
+
     def to_dict(self) -> dict:
         return {
             "name": self.name,
@@ -85,6 +114,38 @@ class Check(Result):
             "periodic": self.periodic,
             "periodic_rel_err": self.periodic_rel_err,
             "periodic_tolerance": self.periodic_tolerance,
+        }
+
+
+@dataclass(frozen=True)
+class CrossCheck(Result):
+    """The cross-checks of one body run (``freqlib crosscheck``): free modes (:func:`free_mode_check`),
+    the synthetic tide (:func:`forced_response_check`) and the orbit (:func:`orbital_forcing_check`);
+    an empty tuple for a check not run."""
+
+    body: str
+    rheology: str
+    free_modes: tuple[Check, ...] = ()
+    synthetic_tide: tuple[Check, ...] = ()
+    orbit: tuple[Check, ...] = ()
+
+    json_type = CrossCheckDict  #: the TypedDict of ``to_dict()`` (its JSON Schema)
+
+    @property
+    def all_passed(self) -> bool:
+        """No check failed (a check without a tolerance does not fail)."""
+        return all(c.passed is not False for c in self.free_modes + self.synthetic_tide + self.orbit)
+
+    def to_dict(self) -> dict:
+        def rows(checks, kind):
+            return [dict(c.to_dict(), kind=kind) for c in checks]
+
+        return {
+            "body": self.body,
+            "rheology": self.rheology,
+            "free_modes": rows(self.free_modes, "free mode"),
+            "forced": rows(self.synthetic_tide, "synthetic tide") + rows(self.orbit, "orbit"),
+            "all_passed": self.all_passed,
         }
 
 

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import NotRequired, TypedDict
 
 import numpy as np
 
@@ -34,9 +35,62 @@ MAX_OUTPUT_BYTES = 2 * 1024**3
 STARTS = ("guiding", "forced")
 
 
+class SystemDict(TypedDict):
+    """``LibrationSystem.to_dict()`` (freqlib.timedomain.system)."""
+
+    body: str
+    rheology: str | None
+    rheology_approximated_from: str | None
+    core: bool
+    tilt_deg: float | None
+    prestress: str
+    forcing: str
+    point_masses: list[str]
+    exact_kepler: bool
+    omega_rad_per_s: float
+    guiding_omega_rad_per_s: float
+    states: list[str]
+
+
+class SolverStatsDict(TypedDict):
+    """``SolverStats.to_dict()`` (freqlib.timedomain.radau)."""
+
+    method: str
+    stages: int
+    order: int
+    steps: int
+    rejected: int
+    newton_failures: int
+    newton_iterations: int
+    rhs_calls: int
+    rhs_states: int
+    jacobians: int
+    factorizations: int
+    h_min: float
+    h_max: float
+    wall_time_s: float
+    rtol: float
+    atol: float
+
+
+class TimeDomainRunDict(TypedDict):
+    system: SystemDict
+    solver: SolverStatsDict
+    samples: int
+    years: float
+    columns: list[str]
+    angular_momentum_rel_drift: float
+    #: :func:`diagnostics`: where the energy is finite, and its balance where the works are carried
+    energy_rel_change: NotRequired[float]
+    energy_balance_residual_J: NotRequired[float]
+    work_dissipated_J: NotRequired[float]
+
+
 @dataclass(frozen=True, eq=False)
 class TimeDomainRun(Result):
     """A finished run: output times (s), output columns (SI), solver statistics, the system."""
+
+    json_type = TimeDomainRunDict  #: the TypedDict of ``to_dict()`` (its JSON Schema)
 
     t: np.ndarray
     columns: dict

@@ -146,3 +146,89 @@ def test_jsonable_rules():
     with pytest.raises(TypeError):
         jsonable(object())
     assert schema_of(float | None) == {"anyOf": [{"type": ["number", "null"]}, {"type": "null"}]}
+
+
+def _all_result_classes() -> list[type]:
+    import importlib
+    import pkgutil
+
+    for m in pkgutil.walk_packages(freqlib.__path__, "freqlib."):
+        if not m.name.endswith("__main__"):
+            importlib.import_module(m.name)
+    out, todo = [], list(Result.__subclasses__())
+    while todo:
+        cls = todo.pop()
+        out.append(cls)
+        todo += cls.__subclasses__()
+    return sorted(out, key=lambda c: f"{c.__module__}.{c.__qualname__}")
+
+
+RESULT_CLASSES = _all_result_classes()
+
+
+@pytest.mark.parametrize("cls", RESULT_CLASSES, ids=lambda c: c.__qualname__)
+def test_every_result_class_declares_its_json_type(cls):
+    import typing
+
+    assert dataclasses.is_dataclass(cls) and cls.__dataclass_params__.frozen, cls
+    assert cls.__dict__.get("json_type") is not None, f"{cls.__module__}.{cls.__qualname__} has no json_type"
+    assert typing.is_typeddict(cls.json_type)
+    schema = cls.json_schema()
+    jsonschema.Draft202012Validator.check_schema(schema)
+    assert schema["type"] == "object" and schema["additionalProperties"] is False
+
+
+def test_result_classes_are_found():
+    names = {c.__name__ for c in RESULT_CLASSES}
+    assert {"Modes", "CrossCheck", "ParametricReport", "BodyList", "InversionResult", "StudySummary"} <= names
+    assert len(RESULT_CLASSES) >= 44
+
+
+def _cli_results(moon):
+    """The results the commands without a computation of their own print (docs/cli.md)."""
+    from freqlib.catalogue.listing import bundled_bodies, package_info
+    from freqlib.catalogue.seedtables import seed_tables
+    from freqlib.catalogue.summary import summarize_body
+    from freqlib.linear.forced import ForcedReport, forced_librations
+    from freqlib.parametric.tongues import ParametricReport
+    from freqlib.timedomain.crosscheck import Check, CrossCheck
+
+    earth = freqlib.load_body("earth")
+    ok = Check("period", 1.0, 1.001, 1e-3, 5e-3, "d")
+    bad = Check("decay", 1.0, 1.5, 0.5, 5e-2)
+    return {
+        "BodyList": bundled_bodies(),
+        "PackageInfo": package_info("0.0"),
+        "BodySummary": summarize_body(moon),
+        "SeedTables": seed_tables(["moon"]),
+        "ForcedReport": ForcedReport("keplerian", forced_librations(freqlib.libration_model(moon)).above(1.0)),
+        "ParametricReport": ParametricReport(earth.name, earth.omega),
+        "CrossCheck": CrossCheck("moon", "kv", free_modes=(ok,), orbit=(bad,)),
+    }
+
+
+def test_cli_results_are_json_native_and_match_their_schema(moon):
+    for name, r in _cli_results(moon).items():
+        d = r.to_dict()
+        assert json.loads(json.dumps(d, allow_nan=False)) == d, name
+        jsonschema.validate(d, type(r).json_schema())
+
+
+def test_cli_results_keep_the_printed_keys(moon):
+    r = _cli_results(moon)
+    assert [b["name"] for b in r["BodyList"].to_dict()["bodies"]] == freqlib.bundled_names()
+    info = r["PackageInfo"].to_dict()
+    assert list(info) == ["versions", "tables", "bodies"] and info["versions"]["freqlib"] == "0.0"
+    show = r["BodySummary"].to_dict()
+    assert show["name"] == "moon" and show["rheology"]["name"] == moon.rheology.name and show["source"] == moon.source
+    assert "cassini_state" in show  # the Moon: 1:1 resonance on a precessing orbit (eq peale)
+    assert list(r["ForcedReport"].to_dict())[:2] == ["orbit", "body"]
+    assert r["ParametricReport"].to_dict() == {
+        "body": "earth",
+        "omega_rad_per_s": freqlib.load_body("earth").omega,
+        "modes": [],
+        "warnings": ["earth has no spin-orbit resonance: no orbital forcing table"],
+    }
+    cc = r["CrossCheck"].to_dict()
+    assert [row["kind"] for row in cc["free_modes"] + cc["forced"]] == ["free mode", "orbit"]
+    assert cc["all_passed"] is False  # the orbit row fails its 5 % tolerance
