@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import click
 
-import freqlib
 from freqlib.cli.common import format_option
 from freqlib.cli.output import emit
 
@@ -13,7 +12,7 @@ from freqlib.cli.output import emit
 @format_option()
 def bodies(fmt):
     """The bundled bodies, one line each."""
-    rows = [{"name": name, "description": freqlib.load_body(name).description} for name in freqlib.bundled_names()]
-    emit(
-        fmt, data={"bodies": rows}, headers=["name", "description"], rows=[[r["name"], r["description"]] for r in rows]
-    )
+    from freqlib.catalogue.listing import bundled_bodies
+
+    result = bundled_bodies()
+    emit(fmt, data=result.to_dict(), headers=["name", "description"], rows=[[b.name, b.description] for b in result])

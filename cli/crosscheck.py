@@ -29,7 +29,12 @@ from freqlib.foundation.errors import check_positive
 @click.option("--format", "fmt", type=click.Choice(["table", "json"]), default="table", show_default=True)
 def crosscheck(body, rheology, sets, years, only, quiet, fmt):
     """Cross-check the linear model of BODY by the nonlinear time domain (docs/timedomain.md)."""
-    from freqlib.timedomain.crosscheck import forced_response_check, free_mode_check, orbital_forcing_check
+    from freqlib.timedomain.crosscheck import (
+        CrossCheck,
+        forced_response_check,
+        free_mode_check,
+        orbital_forcing_check,
+    )
 
     checked("--years", check_positive, "the duration", years)
     b, rh = load(body, rheology, sets)
@@ -38,30 +43,25 @@ def crosscheck(body, rheology, sets, years, only, quiet, fmt):
         raise click.BadParameter(
             f"{b.name}: the cross-checks need one point mass in a spin-orbit resonance", param_hint="BODY"
         )
-    free, forced = [], []
+    free, synthetic, orbit = (), (), ()
     with progress_bar(len(which), f"cross-checking {b.name}", quiet=quiet) as progress:
         if "free" in which:
-            free = [dict(r.to_dict(), kind="free mode") for r in free_mode_check(b, rh)]
+            free = tuple(free_mode_check(b, rh))
             progress(1)
         if "forced" in which:
-            forced += [dict(r.to_dict(), kind="synthetic tide") for r in forced_response_check(b, rh)]
+            synthetic = tuple(forced_response_check(b, rh))
             progress(1)
         if "orbit" in which:
-            forced += [dict(r.to_dict(), kind="orbit") for r in orbital_forcing_check(b, rh, years=years)]
+            orbit = tuple(orbital_forcing_check(b, rh, years=years))
             progress(1)
-    data = {
-        "body": b.name,
-        "rheology": rh.name,
-        "free_modes": free,
-        "forced": forced,
-        "all_passed": all(r["passed"] is not False for r in free + forced),
-    }
+    result = CrossCheck(b.name, rh.name, free, synthetic, orbit)
+    data = result.to_dict()
     if fmt == "json":
         click.echo(to_json(data))
     else:
         headers = ["check", "linear", "time domain", "rel. err", "tolerance", "passed"]
         wide = headers[:3] + ["periodic", "rel. err", "periodic rel. err", "tolerance", "passed"]
-        for title, rows in (("free modes", free), ("forced", forced)):
+        for title, rows in (("free modes", data["free_modes"]), ("forced", data["forced"])):
             if rows:
                 click.echo(f"{b.name}, {title}:")
                 periodic = any(r["periodic"] is not None for r in rows)
@@ -77,5 +77,5 @@ def crosscheck(body, rheology, sets, years, only, quiet, fmt):
                     )
                 )
                 click.echo("")
-    if not data["all_passed"]:
+    if not result.all_passed:
         raise click.exceptions.Exit(1)

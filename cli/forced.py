@@ -40,7 +40,7 @@ HEADERS = ["period_days", "output", "amplitude_arcsec", "phase_deg"]
 @format_option(default="table", choices=("table", "json", "csv"))
 def forced(body, rheology, sets, kmax, min_arcsec, no_core, rigid, periodic, orbit, fmt):
     """Librations forced by BODY's own orbit: one row per harmonic and output."""
-    from freqlib.linear.forced import forced_librations, orbital_forcing
+    from freqlib.linear.forced import ForcedReport, forced_librations, orbital_forcing
     from freqlib.linear.model import libration_model
 
     if kmax is not None:
@@ -60,10 +60,9 @@ def forced(body, rheology, sets, kmax, min_arcsec, no_core, rigid, periodic, orb
         spec = orbital_forcing(b, max_harmonic=kmax)
     if periodic:
         return _forced_periodic(b, rh, spec, min_arcsec, no_core, rigid, fmt)
-    result = forced_librations(libration_model(b, rh, rigid=rigid, core=not no_core), spec).above(min_arcsec)
-    d = {"orbit": orbit, **result.to_dict()}
-    if orbit == "de421":
-        d["forcing"] = spec.info
+    librations = forced_librations(libration_model(b, rh, rigid=rigid, core=not no_core), spec).above(min_arcsec)
+    result = ForcedReport(orbit, librations, spec.info if orbit == "de421" else None)
+    d = result.to_dict()
     origin = "J2000.0 TDB" if orbit == "de421" else "a pericentre"
     emit(
         fmt,
@@ -78,12 +77,10 @@ def forced(body, rheology, sets, kmax, min_arcsec, no_core, rigid, periodic, orb
 def _forced_periodic(b, rh, spec, min_arcsec, no_core, rigid, fmt):
     """``freqlib forced --periodic``: the periodic response beside the LTI one (docs/cli.md)."""
     from freqlib.linear.model import libration_model
-    from freqlib.parametric.hill import periodic_response
+    from freqlib.parametric.hill import ForcedPeriodic, periodic_response
 
     r = periodic_response(libration_model(b, rh, rigid=rigid, core=not no_core), spec, min_arcsec=min_arcsec)
-    data = r.to_dict()
-    data["tol"] = spec.tol
-    data["periodic_tol"] = r.tol
+    data = ForcedPeriodic(r, spec.tol).to_dict()
     headers = [
         "period_days",
         "output",

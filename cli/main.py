@@ -1,7 +1,8 @@
 """The ``freqlib`` command (click): the group and the registration of the commands.
 
 Each command lives in its own module ``cli/<command>.py`` (it parses, calls the library and emits
-``result.to_dict()``); a new command is a new module and one line of ``COMMANDS``.
+``result.to_dict()``); a new command is a new module, one line of ``COMMANDS`` and one of ``RESULTS``
+(the result class it prints, from which docs/schemas/ derives the command's JSON Schema).
 """
 
 from __future__ import annotations
@@ -103,6 +104,43 @@ COMMANDS = [
 ]
 for _command in COMMANDS:
     main.add_command(_command)
+
+#: command -> the result class(es) whose ``to_dict()`` its ``--format json`` prints, as
+#: "module:Class" (imported only by :func:`result_types`).  A command's JSON Schema
+#: (docs/schemas/<command>.schema.json) is its class's ``json_schema()``, or anyOf them when the
+#: command's options choose between two results.
+RESULTS: dict[str, tuple[str, ...]] = {
+    "bodies": ("freqlib.catalogue.listing:BodyList",),
+    "show": ("freqlib.catalogue.summary:BodySummary",),
+    "love": ("freqlib.rheology.love:LoveCurve",),
+    "eig": ("freqlib.freemodes.modes:Modes",),
+    "eig-sweep": ("freqlib.freemodes.sweep:SweepResult",),
+    "bode": ("freqlib.linear.response:FrequencyResponse",),
+    "forced": ("freqlib.linear.forced:ForcedReport", "freqlib.parametric.hill:ForcedPeriodic"),  # --periodic
+    "calibrate": ("freqlib.calibration.fit:CalibrationResult",),
+    "tables": ("freqlib.catalogue.seedtables:SeedTables",),
+    "info": ("freqlib.catalogue.listing:PackageInfo",),
+    "cassini": ("freqlib.cassini.offsets:CassiniResult", "freqlib.cassini.offsets:OffsetsSweep"),  # --sweep
+    "integrate": ("freqlib.timedomain.run:TimeDomainRun",),
+    "crosscheck": ("freqlib.timedomain.crosscheck:CrossCheck",),
+    "parametric": ("freqlib.parametric.tongues:ParametricReport",),
+    "compare": ("freqlib.inference.compare:CompareResult",),
+    "compare-librations": ("freqlib.linear.ephemeris:LibrationComparison",),
+    "sensitivities": ("freqlib.inference.sensitivities:SensitivityResult",),
+    "study": ("freqlib.studies.summary:StudySummary",),
+    "invert": ("freqlib.inference.invert:InversionResult",),
+}
+
+
+def result_types(command: str) -> list[type]:
+    """The result classes of ``command`` (:data:`RESULTS`), imported."""
+    import importlib
+
+    out = []
+    for ref in RESULTS[command]:
+        module, _, name = ref.partition(":")
+        out.append(getattr(importlib.import_module(module), name))
+    return out
 
 
 if __name__ == "__main__":  # pragma: no cover

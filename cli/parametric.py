@@ -125,7 +125,7 @@ def parametric(
     from freqlib.freemodes.modes import modes as compute_modes
     from freqlib.linear.model import libration_model
     from freqlib.parametric.maps import chi_grid, floquet_map
-    from freqlib.parametric.tongues import parametric_resonances
+    from freqlib.parametric.tongues import ParametricReport, parametric_resonances
 
     if plot and not do_map:
         raise click.BadParameter("--plot draws the map: add --map", param_hint="--plot")
@@ -136,7 +136,6 @@ def parametric(
     b, rh = load(body, rheology, sets)
     model = libration_model(b, rh, rigid=rigid, core=not no_core)
     ms = compute_modes(model)
-    data = {"body": b.name, "omega_rad_per_s": b.omega}
     result = None
     if do_map:  # first: its bad input (ε bound, run time) is refused before any work
         nchi, ny = n
@@ -163,25 +162,20 @@ def parametric(
             from freqlib.plotting.floquet import floquet_map_plot
 
             save_figure(floquet_map_plot(result), plot)
-    table = None
+    resonances = None
     if b.orbit is not None and b.orbit.resonance is not None:
         with progress_bar(5, f"{b.name}: own forcing", quiet=quiet) as progress:
             resonances = parametric_resonances(model, modes=ms, progress=progress)
-        table = resonances.to_dict()
-        data.update(table)
-    else:
-        data["modes"] = []
-        data["warnings"] = [f"{b.name} has no spin-orbit resonance: no orbital forcing table"]
-    if result is not None:
-        data["map"] = result.to_dict()
-    for w in data.get("warnings", []):
+    report = ParametricReport(b.name, b.omega, resonances, result)
+    for w in report.warnings:
         click.echo(f"Warning: {w}", err=True)
     if fmt == "json":
-        emit(fmt, data=data, headers=[], rows=[])
+        emit(fmt, data=report.to_dict(), headers=[], rows=[])
         return
-    if table is None and result is None:
+    if resonances is None and result is None:
         click.echo(f"{b.name}: no spin-orbit resonance, no orbital forcing to analyse (a map: --map --chi-range A B)")
-    if table is not None:
+    if resonances is not None:
+        table = resonances.to_dict()
         click.echo(
             f"{b.name}: own orbital forcing, {table['harmonics']} harmonics on a common period of "
             f"{convert(table['period_s'], 's', 'day', 'time'):.6g} d "

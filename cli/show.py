@@ -13,13 +13,14 @@ from freqlib.cli.output import emit
 @format_option()
 def show(body, rheology, sets, fmt):
     """Parameters and derived quantities of BODY (a bundled name or a TOML file)."""
-    from freqlib.catalogue.summary import body_summary, summary_dict
+    from freqlib.catalogue.summary import summarize_body
 
     b, rh = load(body, rheology, sets)
+    result = summarize_body(b, rh)
     emit(
         fmt,
-        data=summary_dict(b, rh),
+        data=result.to_dict(),
         headers=["quantity", "value", "unit", "seed reference"],
-        rows=[[q.key, q.value, q.unit, q.reference] for q in body_summary(b, rh)],
+        rows=[[q.key, q.value, q.unit, q.reference] for q in result],
         title=f"{b.name}  ({b.source})",
     )

@@ -12,13 +12,13 @@ from freqlib.cli.output import emit
 @format_option()
 def tables(fmt):
     """The seed's Tables 1 and 2 recomputed, beside the seed's values."""
-    from freqlib.catalogue.seedtables import COLUMNS, seed_table_rows
+    from freqlib.catalogue.seedtables import seed_tables
 
-    rows = seed_table_rows()
+    result = seed_tables()
     emit(
         fmt,
-        data={"rows": rows},
+        data=result.to_dict(),
         headers=["body", "column", "freqlib", "seed", "rel. diff"],
-        rows=[[r["body"], c, r[c], r["seed"][c], r["rel_diff"][c]] for r in rows for c in COLUMNS],
+        rows=result.table_rows(),
         title="Seed Tables 1-2 (and footnote mol) recomputed from the seed's inputs",
     )
