@@ -37,3 +37,29 @@ def enceladus():
 @pytest.fixture(scope="session")
 def mars():
     return freqlib.load_body("mars")
+
+
+@pytest.fixture(scope="session")
+def cli_json():
+    """``args -> the parsed --format json output of freqlib ARGS`` (in-process, exit code 0 asserted),
+    each argument string run once per session: the documented examples of docs/cli.md are checked
+    by tests/cli/test_docs_keys.py (their keys) and tests/docs/test_schemas.py (their schemas)."""
+    import json
+    import shlex
+
+    from click.testing import CliRunner
+
+    from freqlib.cli.main import main
+
+    cache: dict[str, object] = {}
+
+    def run(args: str):
+        argv = shlex.split(args)
+        key = shlex.join(argv)
+        if key not in cache:
+            r = CliRunner().invoke(main, argv + ["--format", "json"], catch_exceptions=False)
+            assert r.exit_code == 0, f"freqlib {args}: exit {r.exit_code}: {r.output}"
+            cache[key] = json.loads(r.stdout)
+        return cache[key]
+
+    return run

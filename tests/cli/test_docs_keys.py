@@ -1,12 +1,9 @@
 """The JSON keys documented in docs/cli.md exist in the real output."""
 
-import json
 import re
-import shlex
 from pathlib import Path
 
 import pytest
-from click.testing import CliRunner
 
 from freqlib.cli.main import main
 
@@ -29,9 +26,7 @@ def test_every_command_documented():
 
 
 @pytest.mark.parametrize("args,keys", BLOCKS, ids=[b[0] for b in BLOCKS])
-def test_documented_keys(args, keys):
-    r = CliRunner().invoke(main, shlex.split(args) + ["--format", "json"], catch_exceptions=False)
-    assert r.exit_code == 0, r.output
-    data = json.loads(r.stdout)
+def test_documented_keys(args, keys, cli_json):
+    data = cli_json(args)  # run once for this test and tests/docs/test_schemas.py
     for key in re.findall(r"`([^`]+)`", keys):
         lookup(data, key)
