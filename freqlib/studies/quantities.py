@@ -17,6 +17,13 @@ Families (the first component of a name):
 A point whose evaluation raises is NaN in every quantity with its reason (status 1); a quantity
 absent at a point (a mode the classification does not find there, a Q of an undamped mode) is
 NaN with status 2.
+
+The batched path (issue 12): the free-mode quantities that follow from the eigenvalues and the
+closed forms alone -- every field of ``freqlib eig`` but the eigenvector ones
+(:data:`EIGENVECTOR_FIELDS`) -- are computed for a whole chunk by :func:`eig_dicts`: one stacked
+assembly (:func:`~freqlib.linear.model.libration_models`) and one stacked eigenproblem with the
+labels of :func:`~freqlib.freemodes.batch.modes_batch`, each point's JSON rebuilt with the same
+:func:`~freqlib.freemodes.modes.mode_quantities` as :meth:`~freqlib.freemodes.modes.Modes.to_dict`.
 """
 
 from __future__ import annotations
@@ -96,6 +103,73 @@ def evaluate_family(family: str, body, rheology, *, rigid: bool, core: bool, sig
     from freqlib.linear.model import libration_model
 
     return cassini_offsets(libration_model(body, rheology, rigid=rigid, core=core)).to_dict()
+
+
+#: fields of ``freqlib eig``'s JSON that need the eigenvectors (a mode's ``condition_number``;
+#: the top-level ratios): a study asking for one of them evaluates ``modes()`` point by point
+EIGENVECTOR_FIELDS = frozenset(
+    {
+        "condition_number",
+        "wobble_axis_ratio",
+        "ndfw_core_mantle_ratio",
+        "fll_core_mantle_ratio",
+        "longitude_beta_ratio",
+        "max_condition_number",
+    }
+)
+
+
+def batchable(q: Quantity) -> bool:
+    """Whether :func:`eig_dicts` gives ``q`` (an eig quantity with no eigenvector field)."""
+    return q.family == "eig" and q.path[0] not in EIGENVECTOR_FIELDS and q.path[-1] not in EIGENVECTOR_FIELDS
+
+
+def eig_dicts(bodies: Sequence, rheologies: Sequence, *, rigid: bool, core: bool) -> list[dict]:
+    """The JSON of ``freqlib eig`` of each body (:meth:`~freqlib.freemodes.modes.Modes.to_dict`)
+    without its eigenvector fields (:data:`EIGENVECTOR_FIELDS`), from one batch (module docstring).
+
+    ``rheologies``: one per body (the exact one: a non-rational rheology is approximated in the
+    model as ``modes`` does, the closed forms use the exact one, as ``modes`` does).  Raises
+    :class:`~freqlib.foundation.errors.ParameterError` when the models do not share one structure."""
+    from freqlib.freemodes.batch import modes_batch
+    from freqlib.freemodes.classify import LABELS
+    from freqlib.freemodes.closedforms import closed_forms
+    from freqlib.freemodes.modes import ROTATIONAL, mode_quantities, representative_member
+    from freqlib.linear.model import libration_models
+    from freqlib.tides.coefficients import precession_rate, tidal_coefficients
+
+    batch = libration_models(bodies, list(rheologies), rigid=rigid, core=core)
+    mb = modes_batch(batch)
+    out = []
+    for k, (body, rh) in enumerate(zip(bodies, rheologies)):
+        closed = closed_forms(body, rh, rigid=batch.rigid, core=batch.core)
+        lams, labels = mb.eigenvalues[k], list(mb.labels[k])
+        psidot, theta = precession_rate(body), tidal_coefficients(body).theta_g
+        rows = []
+        for name in ROTATIONAL:
+            m = representative_member([complex(z) for z, lab in zip(lams, labels) if lab == name], lambda z: z.imag)
+            if m is None:
+                continue
+            d = {"name": name, **mode_quantities(m, body.omega, name, psidot, theta)}
+            lam_c = getattr(closed, name)
+            if lam_c is not None:
+                lam_c = complex(lam_c.real, abs(lam_c.imag))
+                d["formula"] = mode_quantities(lam_c, body.omega, name, psidot, theta)
+                d["rel_diff_frequency"] = (m.imag - lam_c.imag) / lam_c.imag if lam_c.imag else None
+                d["rel_diff_damping"] = ((-m.real + lam_c.real) / -lam_c.real) if lam_c.real else None
+            rows.append(d)
+        out.append(
+            {
+                "omega_rad_per_s": body.omega,
+                "modes": rows,
+                "wobble_axis_ratio_formula": closed.wobble_axis_ratio,
+                "ndfw_core_mantle_ratio_formula": closed.ndfw_core_mantle_ratio,
+                "fll_core_mantle_ratio_formula": closed.fll_core_mantle_ratio,
+                "longitude_beta_ratio_formula": closed.longitude_beta_ratio,
+                "mode_counts": {n: labels.count(n) for n in LABELS},
+            }
+        )
+    return out
 
 
 def lookup(d, path: Sequence[str]):

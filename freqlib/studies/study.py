@@ -40,6 +40,8 @@ from freqlib.studies.quantities import (
     STATUS_MEANINGS,
     Quantity,
     as_float,
+    batchable,
+    eig_dicts,
     evaluate_family,
     flatten,
     needed_families,
@@ -61,6 +63,7 @@ class ChunkTask:
     rigid: bool
     core: bool
     chunk: int
+    batch: bool = False  #: the eig family of the chunk from one batch (every eig quantity batchable)
 
 
 @dataclass
@@ -81,25 +84,36 @@ def _parsed(text: str) -> dict:
     return tomllib.loads(text)
 
 
-def evaluate_point(task: ChunkTask, row: np.ndarray) -> tuple[np.ndarray, int, str]:
-    """(values, status, reason) of one point."""
+def _failure(exc: Exception) -> str:
+    """The reason kept for a point whose evaluation raised."""
+    if isinstance(exc, (FreqlibError, ArithmeticError, np.linalg.LinAlgError)):
+        return f"{type(exc).__name__}: {exc}"
+    where = traceback.extract_tb(exc.__traceback__)[-1]
+    return f"{type(exc).__name__}: {exc} ({Path(where.filename).name}:{where.lineno})"
+
+
+def _point_body(task: ChunkTask, row: np.ndarray):
+    """(body, rheology) of one point."""
     text, label, strict = task.table
     overrides = {**dict(task.base), **{p: float(v) for p, v in zip(task.plan.paths, row)}}
+    body = body_from_doc(_parsed(text), label, strict=strict, overrides=overrides)
+    return body, resolve_rheology(body, task.rheology)
+
+
+def _families(task: ChunkTask, body, rh, known: Mapping | None = None) -> dict:
+    """The JSON of each family the quantities need (``known``: those computed already)."""
+    fam = dict(known or {})
+    for q in task.quantities:
+        key = (q.family, q.sigma_over_omega)
+        if key not in fam:
+            fam[key] = evaluate_family(q.family, body, rh, rigid=task.rigid, core=task.core,
+                                       sigma_over_omega=q.sigma_over_omega)  # fmt: skip
+    return fam
+
+
+def _values(task: ChunkTask, fam: Mapping) -> tuple[np.ndarray, int, str]:
+    """(values, status, reason) of one point from its families' JSON."""
     values = np.full(len(task.quantities), np.nan)
-    try:
-        body = body_from_doc(_parsed(text), label, strict=strict, overrides=overrides)
-        rh = resolve_rheology(body, task.rheology)
-        fam = {}
-        for q in task.quantities:
-            key = (q.family, q.sigma_over_omega)
-            if key not in fam:
-                fam[key] = evaluate_family(q.family, body, rh, rigid=task.rigid, core=task.core,
-                                           sigma_over_omega=q.sigma_over_omega)  # fmt: skip
-    except (FreqlibError, ArithmeticError, np.linalg.LinAlgError) as exc:
-        return values, FAILED, f"{type(exc).__name__}: {exc}"
-    except Exception as exc:  # noqa: BLE001 -- kept with its reason, never aborting the study
-        where = traceback.extract_tb(exc.__traceback__)[-1]
-        return values, FAILED, f"{type(exc).__name__}: {exc} ({Path(where.filename).name}:{where.lineno})"
     flat = {key: flatten(d) for key, d in fam.items()}
     missing = []
     for k, q in enumerate(task.quantities):
@@ -113,6 +127,44 @@ def evaluate_point(task: ChunkTask, row: np.ndarray) -> tuple[np.ndarray, int, s
     return values, OK, ""
 
 
+def evaluate_point(task: ChunkTask, row: np.ndarray) -> tuple[np.ndarray, int, str]:
+    """(values, status, reason) of one point."""
+    try:
+        body, rh = _point_body(task, row)
+        fam = _families(task, body, rh)
+    except Exception as exc:  # noqa: BLE001 -- kept with its reason, never aborting the study
+        return np.full(len(task.quantities), np.nan), FAILED, _failure(exc)
+    return _values(task, fam)
+
+
+def _batched_chunk(task: ChunkTask, inputs: np.ndarray, values, status, reasons) -> None:
+    """The chunk's points with the eig family from one batch (:func:`freqlib.studies.quantities.eig_dicts`);
+    points whose body fails are kept with their reason; a batch that cannot be formed (models of
+    different structures, a failing member) falls back to point by point."""
+    n = inputs.shape[0]
+    made: dict[int, tuple] = {}
+    for i in range(n):
+        try:
+            made[i] = _point_body(task, inputs[i])
+        except Exception as exc:  # noqa: BLE001 -- kept with its reason
+            values[i], status[i], reasons[i] = np.nan, FAILED, _failure(exc)
+    ok = sorted(made)
+    try:
+        eig = eig_dicts([made[i][0] for i in ok], [made[i][1] for i in ok], rigid=task.rigid, core=task.core)
+    except Exception:  # noqa: BLE001 -- the point-by-point path gives each point its own result or reason
+        for i in ok:
+            values[i], status[i], reasons[i] = evaluate_point(task, inputs[i])
+        return
+    for i, d in zip(ok, eig):
+        try:
+            body, rh = made[i]
+            fam = _families(task, body, rh, known={("eig", 1.0): d})
+        except Exception as exc:  # noqa: BLE001 -- kept with its reason
+            values[i], status[i], reasons[i] = np.nan, FAILED, _failure(exc)
+            continue
+        values[i], status[i], reasons[i] = _values(task, fam)
+
+
 def run_chunk(task: ChunkTask) -> ChunkResult:
     """Compute one chunk (runs on a worker)."""
     t0 = time.perf_counter()
@@ -121,8 +173,11 @@ def run_chunk(task: ChunkTask) -> ChunkResult:
     values = np.full((n, len(task.quantities)), np.nan)
     status = np.zeros(n, dtype=np.int8)
     reasons = [""] * n
-    for i in range(n):
-        values[i], status[i], reasons[i] = evaluate_point(task, inputs[i])
+    if task.batch:
+        _batched_chunk(task, inputs, values, status, reasons)
+    else:
+        for i in range(n):
+            values[i], status[i], reasons[i] = evaluate_point(task, inputs[i])
     return ChunkResult(
         task.chunk, task.plan.paths, tuple(q.name for q in task.quantities), inputs, values, status, reasons,
         time.perf_counter() - t0,
@@ -212,6 +267,7 @@ def run_study(
     max_seconds: float | None = None,
     max_bytes: float | None = None,
     progress: Callable[[int], None] | None = None,
+    batch: bool = True,
 ):
     """(Dataset, :class:`StudyRun`) of a study (module docstring; docs/studies.md).
 
@@ -225,7 +281,9 @@ def run_study(
     ``resume`` completes an interrupted ``out``; ``overwrite`` replaces it.  ``chunk_size``: points
     per task (default: about 64 tasks, at most 256 points each).  ``max_seconds``/``max_bytes``:
     refuse a study estimated (from one timed evaluation) to exceed them, before anything is
-    written.  ``progress(n)``: called as n points finish."""
+    written.  ``progress(n)``: called as n points finish.  ``batch``: the free modes of each chunk
+    from one stacked eigenproblem when every eig quantity allows it (no eigenvector field,
+    :data:`freqlib.studies.quantities.EIGENVECTOR_FIELDS`); ``False``: ``modes()`` point by point."""
     t_start = time.perf_counter()
     if workers is not None and (isinstance(workers, bool) or not isinstance(workers, int) or workers < 0):
         raise StudyError(f"workers must be an integer >= 0 (0: in this process, without Dask), got {workers!r}")
@@ -247,11 +305,13 @@ def run_study(
     }
     t_eval = time.perf_counter() - t0
     qs = resolve_quantities(quantities, nominal)
+    eig_qs = [q for q in qs if q.family == "eig"]
+    batched = bool(batch) and bool(eig_qs) and all(batchable(q) for q in eig_qs)
     n = plan.n_points
     est_bytes = n * ((len(plan.paths) + len(qs)) * 8 + 1)
     if max_bytes is not None and est_bytes > max_bytes:
         raise StudyError(f"--max-bytes {max_bytes:.3g}: the study's output is about {est_bytes:.3g} bytes ({n} points)")
-    definition = _definition(table, rheology, base, plan, qs, rigid, core)
+    definition = _definition(table, rheology, base, plan, qs, rigid, core) | {"batch": batched}
     attrs = _attrs(table, nominal_body, rh.name, definition, plan)
     nc = out is not None and str(out).endswith(".nc")
     if out is not None:
@@ -279,7 +339,7 @@ def run_study(
                 f"{t_eval * 1e3:.3g} ms / {slots} workers)"
             )
 
-    tasks = [ChunkTask(table, rheology, base, plan, qs, rigid, core, c) for c in todo]
+    tasks = [ChunkTask(table, rheology, base, plan, qs, rigid, core, c, batched) for c in todo]
     computed = 0
     with contextlib.ExitStack() as stack:
         cl = client

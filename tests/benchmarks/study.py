@@ -10,6 +10,10 @@ Targets, measured in one run against a baseline measured in the same run:
   LocalCluster (the cluster's start-up excluded);
 * parallel efficiency >= 80 % from 1 to 2 local workers on a 1e4-point Moon study of the free
   modes (every field of every mode): T1 / (2 T2), clusters started before the clock;
+* the batched path (issue 12's stacked eigenproblem per chunk) against ``modes()`` point by
+  point, in points per second, on the same study in the same run (every eigenvalue-derived field
+  of every mode: the quantities the batch gives), in this process and on a one-worker cluster;
+  the two Datasets are checked equal bit for bit;
 * ``--mc``: a 1e5-sample Monte Carlo of the Moon's free modes over its table uncertainties
   (``--uncertainties``), streamed to a Zarr store, in <= 5 minutes with memory <= 1 GB (the
   peak resident memory of the client plus every worker, sampled each 0.5 s).
@@ -18,7 +22,7 @@ The machine is shared: the load average before and after each measurement is pri
 parallel efficiency below target under a load above the number of cores measures the load,
 not the engine.
 
-Run: python tests/benchmarks/study.py [--points 10000] [--baseline 400] [--mc]
+Run: python tests/benchmarks/study.py [--points 10000] [--baseline 400] [--batch 2000] [--mc]
 """
 
 from __future__ import annotations
@@ -59,13 +63,45 @@ def baseline(n: int) -> float:
 VARY = {"core.flattening": "normal:1.6e-4:3e-5"}
 
 
-def engine(n: int, *, client=None, workers=None) -> float:
+def engine(n: int, *, client=None, workers=None, quantities=("modes",), batch=True, out=None) -> float:
     from freqlib.studies.study import run_study
 
     t0 = time.perf_counter()
-    _, run = run_study("moon", VARY, ["modes"], samples=n, seed=1, client=client, workers=workers)
+    ds, run = run_study("moon", VARY, list(quantities), samples=n, seed=1, client=client, workers=workers, batch=batch)
     assert run.failed == 0, run
+    if out is not None:
+        out.append(ds)
     return time.perf_counter() - t0
+
+
+def eigenvalue_quantities() -> list[str]:
+    """Every field of every mode that the batched path gives (all but condition_number)."""
+    import freqlib
+    from freqlib.studies.quantities import batchable, resolve_quantities
+
+    b = freqlib.load_body("moon")
+    qs = resolve_quantities(["modes"], {("eig", 1.0): freqlib.modes(freqlib.libration_model(b)).to_dict()})
+    return [q.name for q in qs if batchable(q)]
+
+
+def batched(n: int, client) -> None:
+    """Points per second of the point-by-point and the batched paths, same study, same run."""
+    import xarray as xr
+
+    qs = eigenvalue_quantities()
+    for where, kw in (("in this process", {"workers": 0}), ("on 1 worker", {"client": client})):
+        got: list = []
+        t_point = engine(n, quantities=qs, batch=False, out=got, **kw)
+        t_batch = engine(n, quantities=qs, batch=True, out=got, **kw)
+        xr.testing.assert_identical(got[0], got[1])
+        same = all(
+            np.array_equal(got[0][v].values.view(np.uint64), got[1][v].values.view(np.uint64))
+            for v in got[0].data_vars
+            if got[0][v].dtype.kind == "f"
+        )
+        print(f"{where}: {n} points, {len(qs)} quantities: point by point {n / t_point:.0f} points/s, "
+              f"batched {n / t_batch:.0f} points/s, speed-up {t_point / t_batch:.2f}; "
+              f"bit-identical: {same}; {load()}")  # fmt: skip
 
 
 class Peak:
@@ -104,6 +140,7 @@ def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--points", type=int, default=10000)
     ap.add_argument("--baseline", type=int, default=400)
+    ap.add_argument("--batch", type=int, default=2000, help="points of the batched-path comparison")
     ap.add_argument("--mc", action="store_true", help="also the 1e5-sample Monte Carlo (run it once)")
     args = ap.parse_args()
     from freqlib.studies.engine import connect
@@ -115,6 +152,7 @@ def main() -> None:
     print(f"engine in this process: {t_inline * 1e3:.3f} ms per point; overhead {t_inline / t_raw - 1:+.1%}")
     with connect(workers=1) as c1:
         engine(64, client=c1)  # warm the worker (imports, caches)
+        batched(args.batch, c1)
         t1 = engine(args.points, client=c1)
     print(f"1 worker: {args.points} points in {t1:.2f} s = {t1 / args.points * 1e3:.3f} ms per point; "
           f"overhead vs the plain loop {t1 / args.points / t_raw - 1:+.1%}; {load()}")  # fmt: skip
