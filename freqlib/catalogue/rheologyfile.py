@@ -151,6 +151,9 @@ def load_rheology(path: str | os.PathLike, body):
     schema = reader.plain(doc, "", "schema", str, required=True)
     if schema != RHEOLOGY_SCHEMA:
         raise reader.fail("schema", f"expected {show(RHEOLOGY_SCHEMA)}, got {show(schema)}")
+    for key in doc:  # a rheology file is the schema and one [rheology] table (docs/body-schema.md)
+        if key not in ("schema", "rheology"):
+            raise reader.fail(key, "unknown top-level key (accepted: rheology, schema)")
     return parse_rheology(reader.table(doc, "rheology"), "rheology", reader, body)
 
 

@@ -111,3 +111,17 @@ def test_an_override_of_a_named_rheology_when_rheologies_is_not_a_table(tmp_path
     path.write_text(tomli_w.dumps(doc), encoding="utf-8")
     with pytest.raises(freqlib.BodyFileError, match=r"^override 'rheologies.a.b': the table has no such section"):
         freqlib.load_body(str(path), overrides={"rheologies.a.b": 1.0})
+
+
+def test_unknown_top_level_key_of_a_rheology_file(tmp_path, moon):
+    # the long run: 'zz = [[...]]' above a valid rheology file loaded (the key was ignored), where a
+    # body file refuses it; docs/body-schema.md: a rheology file is the schema and one [rheology]
+    text = 'schema = "freqlib-rheology/1"\nzz = [[1]]\n[rheology]\nmodel = "kelvin_voigt"\n'
+    text += 'mu0_over_omega2 = { value = 6.48, unit = "1", source = "t" }\n'
+    text += 'eta_over_omega = { value = 1.43e5, unit = "1", source = "t" }\n'
+    path = tmp_path / "rheology.toml"
+    path.write_text(text, encoding="utf-8")
+    with pytest.raises(freqlib.FreqlibError, match=r"zz: unknown top-level key \(accepted: rheology, schema\)"):
+        freqlib.load_rheology(str(path), moon)
+    path.write_text(text.replace("zz = [[1]]\n", ""), encoding="utf-8")
+    assert freqlib.load_rheology(str(path), moon).name == "kelvin_voigt"
