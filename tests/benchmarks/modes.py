@@ -4,8 +4,12 @@ Every figure is measured in this run, beside today's path measured in the same r
 
 * ``single``: one Moon model, build + classified modes (``freqlib.modes(freqlib.libration_model(moon))``)
   against the original continuation (``method="continuation"``: one full assembly per step) and
-  against ``numpy.linalg.eig`` of its reduced matrix.  Targets: <= 5 ms, >= 50x the continuation,
-  <= 50x the eig.
+  against ``numpy.linalg.eig`` of its reduced matrix.  Targets: <= 5 ms, >= 50x today, <= 50x the
+  eig.  "Today" is the path as it was when the issue was filed: the tree of commit ``ORIGINAL``
+  (the parent of issue 12's first commit), ``git archive``-d into a temporary directory and timed
+  in a subprocess (its own tables, the environment's BLAS threads, as then), round by round
+  interleaved with the new path timed the same way in a second subprocess and in this process;
+  the labels and eigenvalues of both trees are compared.
 * ``batch``: 1e4 perturbed Moons (every interior value of the table -- moment, core fraction,
   flattening, eta_c, mu, eta -- times exp(N(0, 0.1))) through ``libration_models`` +
   ``modes_batch``, against the one-model fast path on a sub-sample.  Target: <= 1 ms per model.
@@ -24,7 +28,7 @@ Every figure is measured in this run, beside today's path measured in the same r
 
 The machine is shared: the load average is printed with each part.
 
-Run: python tests/benchmarks/modes.py [--part all|single|batch|labels|threads|parametric|startup]
+Run: python tests/benchmarks/modes.py [--part all|single|original|batch|labels|threads|parametric|startup]
      [--bodies 10000] [--workers 2]
 """
 
@@ -33,10 +37,13 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import importlib.util
+import json
 import os
+import shutil
 import statistics
 import subprocess
 import sys
+import tempfile
 import time
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
@@ -75,6 +82,129 @@ def verdict(ok: bool) -> str:
 
 
 # ----------------------------------------------------------------------------------------- single
+#: the parent of issue 12's first commit (5f54310, "Fast mode classification"): the path as filed
+ORIGINAL = "aecb738"
+
+#: run in a subprocess on one tree: one Moon model per call; prints the labels once, then for each
+#: line ``n`` read from stdin the mean time (s) of n calls
+SERVER = r"""
+import json, sys, time
+t0 = time.perf_counter()
+import freqlib
+root = sys.argv[1]
+if root and not freqlib.__file__.startswith(root):
+    raise SystemExit(f"imported {freqlib.__file__}, not the tree {root}")
+moon = freqlib.load_body("moon")
+t1 = time.perf_counter()
+r = freqlib.modes(freqlib.libration_model(moon))
+t2 = time.perf_counter()
+rows = [[m.name, m.eigenvalue.real, m.eigenvalue.imag] for m in r.all]
+print(json.dumps({"file": freqlib.__file__, "import": t1 - t0, "first": t2 - t1, "modes": rows}), flush=True)
+for line in sys.stdin:
+    n = int(line)
+    t = time.perf_counter()
+    for _ in range(n):
+        freqlib.modes(freqlib.libration_model(moon))
+    print((time.perf_counter() - t) / n, flush=True)
+"""
+
+
+class Server:
+    """A subprocess timing ``modes(libration_model(moon))`` on the tree ``root`` (None: the installed freqlib)."""
+
+    def __init__(self, root: Path | None):
+        env = dict(os.environ)
+        if root is not None:
+            env["PYTHONPATH"] = str(root)
+        cwd = root if root is not None else Path(tempfile.gettempdir())
+        self.proc = subprocess.Popen(
+            [sys.executable, "-c", SERVER, str(root) if root is not None else ""],
+            stdin=subprocess.PIPE,
+            stdout=subprocess.PIPE,
+            text=True,
+            env=env,
+            cwd=cwd,
+        )
+        line = self.proc.stdout.readline()
+        if not line:
+            self.close()
+            raise RuntimeError(f"the timing subprocess on {root} did not start")
+        self.info = json.loads(line)
+
+    def time(self, number: int) -> float:
+        self.proc.stdin.write(f"{number}\n")
+        self.proc.stdin.flush()
+        return float(self.proc.stdout.readline())
+
+    def close(self):
+        if self.proc.stdin:
+            self.proc.stdin.close()
+        self.proc.wait(timeout=60)
+
+
+def original_tree(commit: str) -> Path | None:
+    """The tree of ``commit`` in a new temporary directory (its tables where its package finds them),
+    or None when this is not a git checkout holding that commit."""
+    repo = HERE.parent.parent
+    try:
+        subprocess.run(["git", "-C", str(repo), "cat-file", "-e", commit], check=True, capture_output=True)
+    except (OSError, subprocess.CalledProcessError):
+        return None
+    root = Path(tempfile.mkdtemp(prefix="freqlib-original-"))
+    archive = subprocess.run(["git", "-C", str(repo), "archive", commit], check=True, capture_output=True)
+    subprocess.run(["tar", "-x", "-C", str(root)], input=archive.stdout, check=True)
+    # freqlib.tables is found as package data; in a bare tree it is the repository's tables/
+    shutil.copytree(root / "tables", root / "freqlib" / "tables")
+    return root
+
+
+def same_modes(a: list, b: list, rtol: float = 1e-9) -> bool:
+    """Equal labels with eigenvalues equal to ``rtol`` of the largest (the two trees' rows, any order)."""
+    if len(a) != len(b):
+        return False
+    scale = max(abs(complex(r[1], r[2])) for r in a)
+    key = lambda r: (r[0], round(r[2] / scale, 6), round(r[1] / scale, 6))  # noqa: E731
+    return all(
+        x[0] == y[0] and abs(complex(x[1], x[2]) - complex(y[1], y[2])) <= rtol * scale
+        for x, y in zip(sorted(a, key=key), sorted(b, key=key))
+    )
+
+
+def part_original(args) -> bool:
+    """Today's path as filed (commit ORIGINAL) against the new path, both in subprocesses, interleaved."""
+    print(f"\n== one Moon model: the path as filed (commit {ORIGINAL}) against now ({load()})")
+    root = original_tree(ORIGINAL)
+    if root is None:
+        print(f"commit {ORIGINAL} not available (not a git checkout of freqlib): part skipped")
+        return True
+    servers = {}
+    try:
+        servers["original"] = Server(root)
+        servers["now"] = Server(None)
+        per = {"original": [], "now": []}
+        for _ in range(args.rounds):
+            per["original"].append(servers["original"].time(3))
+            per["now"].append(servers["now"].time(100))
+    finally:
+        for s in servers.values():
+            s.close()
+        shutil.rmtree(root, ignore_errors=True)
+    ratios = [o / n for o, n in zip(per["original"], per["now"])]
+    ratio = statistics.median(ratios)
+    info = {k: s.info for k, s in servers.items()}
+    for k in ("original", "now"):
+        print(
+            f"{k:8s}: {statistics.median(per[k]) * 1e3:8.3f} ms median, {min(per[k]) * 1e3:8.3f} ms fastest round "
+            f"({args.rounds} rounds); first call of the process {info[k]['first'] * 1e3:.0f} ms "
+            f"(import + load_body {info[k]['import'] * 1e3:.0f} ms)"
+        )
+    print(f"original / now = {ratio:.1f} (median of per-round ratios; range {min(ratios):.1f}-{max(ratios):.1f})")
+    same = same_modes(info["original"]["modes"], info["now"]["modes"])
+    print(f"labels and eigenvalues (1e-9) of the two trees equal: {same}")
+    print(f">= 50x today: {verdict(ratio >= 50)}")
+    return ratio >= 50 and same
+
+
 def interleaved(fns: dict, rounds: int) -> dict:
     """Median time of each ``(function, number)`` of ``fns``, measured round by round in turn (so
     that a change of the machine's load during the run affects all alike); also the per-round
@@ -311,6 +441,7 @@ def part_startup(args) -> bool:
 
 PARTS = {
     "single": part_single,
+    "original": part_original,
     "batch": part_batch,
     "threads": part_threads,
     "startup": part_startup,
@@ -325,6 +456,7 @@ def main(argv=None) -> int:
     p.add_argument("--bodies", type=int, default=10000, help="random bodies of the label comparison")
     p.add_argument("--batch", type=int, default=10000, help="perturbed Moons of the batch")
     p.add_argument("--workers", type=int, default=2)
+    p.add_argument("--rounds", type=int, default=15, help="rounds of the original-against-now timing")
     p.add_argument("--today-map", action="store_true", help="also time the map without thread control (slow)")
     a = p.parse_args(argv)
     parts = [x for x in (a.part or []) if x != "all"] or list(PARTS)
