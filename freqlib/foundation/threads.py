@@ -94,13 +94,21 @@ def blas_threads(n: int):
     if want is None:
         yield
         return
-    c = _controller()
-    cap = min((i["num_threads"] for i in c.info()), default=None)
+    # threadpoolctl's own limit() does this through info() dictionaries (versions, paths) of every
+    # library, 50 µs per call: the library controllers' get/set are what it calls underneath
+    libs = _controller().lib_controllers
+    before = [lib.num_threads for lib in libs]
+    cap = min(before, default=None)
     if _override() is None and cap is not None and cap <= want:
         yield  # already at or below the rule: nothing to change
         return
-    with c.limit(limits=want):
+    for lib in libs:
+        lib.set_num_threads(want)
+    try:
         yield
+    finally:
+        for lib, n in zip(libs, before):
+            lib.set_num_threads(n)
 
 
 def available_cores() -> int:

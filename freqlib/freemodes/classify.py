@@ -92,9 +92,9 @@ def spectrum(a: np.ndarray, *, condition: bool = False):
     problem (left eigenvectors y; NaN for the trivial modes, which are exact).
     """
     n = a.shape[0]
-    triv = trivial_states(a)
-    keep = np.setdiff1d(np.arange(n), triv)
-    sub = a[np.ix_(keep, keep)]
+    zero = ~np.any(a != 0.0, axis=0)  # trivial_states(a), as a mask
+    triv, keep = np.flatnonzero(zero), np.flatnonzero(~zero)
+    sub = a[keep][:, keep]
     if condition:
         import scipy.linalg
 
@@ -559,16 +559,17 @@ def direct_labels(
     rival = np.min(np.where(target_names[None, :] != got[:, None], dist, np.inf), axis=1)
     if not np.all(own <= ratio * rival):
         return None
+    got_list = got.tolist()
     labels = ["trivial"] * lam.size
-    for k, name in zip(free, got):
-        labels[k] = str(name)
+    for k, name in zip(free.tolist(), got_list):
+        labels[k] = name
     found = {n: 0 for n in counts}
-    for name in got:
-        found[str(name)] = found.get(str(name), 0) + 1
+    for name in got_list:
+        found[name] = found.get(name, 0) + 1
     if found != counts:
         return None
     if has_core:
-        diurnal = np.isin(got, ("free_libration_in_latitude", "nearly_diurnal_free_wobble"))
+        diurnal = (got == "free_libration_in_latitude") | (got == "nearly_diurnal_free_wobble")
         error = float(np.max(own[diurnal]))
         if min(tracked[2], tracked[3]) <= CHARPF_SAFETY * error:
             return None

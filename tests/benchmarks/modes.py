@@ -173,26 +173,35 @@ def same_modes(a: list, b: list, rtol: float = 1e-9) -> bool:
 def part_original(args) -> bool:
     """Today's path as filed (commit ORIGINAL) against the new path, both in subprocesses, interleaved."""
     print(f"\n== one Moon model: the path as filed (commit {ORIGINAL}) against now ({load()})")
-    root = original_tree(ORIGINAL)
-    if root is None:
+    trees = {"original": original_tree(ORIGINAL)}
+    if trees["original"] is None:
         print(f"commit {ORIGINAL} not available (not a git checkout of freqlib): part skipped")
         return True
+    for commit in args.also or []:
+        trees[commit] = original_tree(commit)
+    number = {"original": 3}
     servers = {}
     try:
-        servers["original"] = Server(root)
+        for k, root in trees.items():
+            servers[k] = Server(root)
         servers["now"] = Server(None)
-        per = {"original": [], "now": []}
+        per = {k: [] for k in servers}
         for _ in range(args.rounds):
-            per["original"].append(servers["original"].time(3))
-            per["now"].append(servers["now"].time(100))
+            for k, s in servers.items():
+                per[k].append(s.time(number.get(k, 100)))
     finally:
         for s in servers.values():
             s.close()
-        shutil.rmtree(root, ignore_errors=True)
+        for root in trees.values():
+            if root is not None:
+                shutil.rmtree(root, ignore_errors=True)
     ratios = [o / n for o, n in zip(per["original"], per["now"])]
     ratio = statistics.median(ratios)
     info = {k: s.info for k, s in servers.items()}
-    for k in ("original", "now"):
+    for k in args.also or []:
+        r = [o / n for o, n in zip(per[k], per["now"])]
+        print(f"tree of {k} / now = {statistics.median(r):.2f} (median of per-round ratios)")
+    for k in servers:
         print(
             f"{k:8s}: {statistics.median(per[k]) * 1e3:8.3f} ms median, {min(per[k]) * 1e3:8.3f} ms fastest round "
             f"({args.rounds} rounds); first call of the process {info[k]['first'] * 1e3:.0f} ms "
@@ -457,6 +466,7 @@ def main(argv=None) -> int:
     p.add_argument("--batch", type=int, default=10000, help="perturbed Moons of the batch")
     p.add_argument("--workers", type=int, default=2)
     p.add_argument("--rounds", type=int, default=15, help="rounds of the original-against-now timing")
+    p.add_argument("--also", action="append", help="(part original) also time the tree of this commit, e.g. main")
     p.add_argument("--today-map", action="store_true", help="also time the map without thread control (slow)")
     a = p.parse_args(argv)
     parts = [x for x in (a.part or []) if x != "all"] or list(PARTS)
