@@ -25,10 +25,15 @@ Every figure is measured in this run, beside today's path measured in the same r
   busy; today's path = the same with FREQLIB_BLAS_THREADS=0 (thread control off).  Target: all
   within 20 % of each other and of the unloaded time.
 * ``startup``: tests/benchmarks/cli_startup.py (``freqlib eig moon`` <= 0.6 x ``import control``).
+* ``profile``: the issue's "profiled once": cProfile (CPU time, so that the other processes of a
+  shared machine do not count) of ``modes(libration_model(moon))``, the assembly
+  (``libration_model``), ``frequency_response`` (all pairs at 1e4 frequencies; one pair at 1e5)
+  and the Floquet propagation of ``freqlib parametric moon`` (``parametric_resonances``), the top
+  entries of each printed.
 
 The machine is shared: the load average is printed with each part.
 
-Run: python tests/benchmarks/modes.py [--part all|single|original|batch|labels|threads|parametric|startup]
+Run: python tests/benchmarks/modes.py [--part all|single|original|batch|labels|threads|parametric|startup|profile]
      [--bodies 10000] [--workers 2]
 """
 
@@ -398,9 +403,19 @@ def part_threads(args) -> bool:
 
 # ----------------------------------------------------------------------------------------- parametric
 def _run(cmd, env) -> float:
+    return _run_cpu(cmd, env)[0]
+
+
+def _run_cpu(cmd, env) -> tuple[float, float]:
+    """(wall, CPU) seconds of one run of ``cmd``: CPU = user + system of it and its worker processes."""
+    import resource
+
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t = time.perf_counter()
     subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, env=env)
-    return time.perf_counter() - t
+    wall = time.perf_counter() - t
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return wall, (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
 
 
 def part_parametric(args) -> bool:
@@ -412,14 +427,15 @@ def part_parametric(args) -> bool:
     for label, extra in (("freqlib parametric moon", []), ("freqlib parametric moon --map (41 x 21)", ["--map"])):
         cmd = exe + ["parametric", "moon", "--quiet", "--format", "json"] + extra
         print(f"\n== {label} ({load()})")
-        times = {}
+        times, cpus = {}, {}
         for busy in (False, True):
             hog = subprocess.Popen([sys.executable, "-c", "while True: pass"]) if busy else None
             try:
                 for name, env in settings:
-                    times[(name, busy)] = _run(cmd, {**base, **env})
+                    times[(name, busy)], cpus[(name, busy)] = _run_cpu(cmd, {**base, **env})
                     print(
                         f"{name:24s} {'one core busy' if busy else 'no extra load':14s}: {times[(name, busy)]:7.1f} s"
+                        f"  (CPU {cpus[(name, busy)]:6.1f} s)"
                     )
             finally:
                 if hog is not None:
@@ -430,6 +446,17 @@ def part_parametric(args) -> bool:
         worst_loaded = max(times[(n, True)] for n, _ in settings) / ref
         print(f"max / min over the six runs     : {spread:.2f}  (target <= 1.2: {verdict(spread <= 1.2)})")
         print(f"loaded / unloaded (worst)       : {worst_loaded:.2f}  (target <= 1.2: {verdict(worst_loaded <= 1.2)})")
+        # docs/modes.md "BLAS threads": with k busy processes of this run (1, or 2 workers) and the
+        # busy loop on 2 cores, fair sharing gives this run min(k, 2 k / (k + 1)) cores
+        cores = threads.available_cores()
+        k = 1 if not extra else threads.worker_count(2)
+        share_idle, share_busy = min(k, cores), min(k, cores * k / (k + 1))
+        cpu_idle = statistics.median(cpus[(n, False)] for n, _ in settings)
+        print(
+            f"core-share bound: {k} process(es) of this run on {cores} cores; CPU {cpu_idle:.1f} s; at best "
+            f"{cpu_idle / share_idle:.1f} s idle, {cpu_idle / share_busy:.1f} s beside the busy loop "
+            f"(ratio {share_idle / share_busy:.2f}, before any other load of the machine)"
+        )
         if not extra or args.today_map:
             t_today = _run(cmd, {**base, threads.OVERRIDE: "0"})
             print(
@@ -437,6 +464,57 @@ def part_parametric(args) -> bool:
             )
         ok = ok and spread <= 1.2 and worst_loaded <= 1.2
     return ok
+
+
+# ----------------------------------------------------------------------------------------- profile
+def _profile(label: str, f, top: int) -> None:
+    import cProfile
+    import io
+    import pstats
+
+    f()
+    prof = cProfile.Profile(time.process_time)
+    wall, cpu = time.perf_counter(), time.process_time()
+    prof.enable()
+    f()
+    prof.disable()
+    wall, cpu = time.perf_counter() - wall, time.process_time() - cpu
+    out = io.StringIO()
+    stats = pstats.Stats(prof, stream=out)
+    stats.sort_stats("tottime").print_stats(top)
+    print(f"\n-- {label}: {cpu:.3f} s CPU ({wall:.3f} s wall) under the profiler; top {top} by own CPU time")
+    keep = False
+    for line in out.getvalue().splitlines():
+        keep = keep or line.strip().startswith("ncalls")
+        if keep and line.strip():
+            print(
+                "   " + line.replace(str(Path(freqlib.__file__).parent.parent) + "/", "").replace(sys.prefix, "<env>")
+            )
+
+
+def part_profile(args) -> bool:
+    from freqlib.linear.response import frequency_response
+    from freqlib.parametric.tongues import parametric_resonances
+
+    print(f"\n== profiles ({load()})")
+    moon = freqlib.load_body("moon")
+    model = libration_model(moon)
+    chi4, chi5 = np.geomspace(1e-9, 1e-4, 10_000), np.geomspace(1e-9, 1e-4, 100_000)
+    _profile("modes(libration_model(moon)) x 300", lambda: [modes(libration_model(moon)) for _ in range(300)], 12)
+    _profile("libration_model(moon) x 300 (the assembly)", lambda: [libration_model(moon) for _ in range(300)], 10)
+    _profile("frequency_response(moon), all pairs, 1e4 frequencies", lambda: frequency_response(model, chi4), 6)
+    _profile(
+        "frequency_response(moon), s22 -> alpha_m3, 1e5 frequencies",
+        lambda: frequency_response(model, chi5, inputs=["s22"], outputs=["alpha_m3"]),
+        6,
+    )
+    ms = modes(model)
+    _profile(
+        "parametric_resonances(moon) (freqlib parametric moon: the Floquet propagation)",
+        lambda: parametric_resonances(model, modes=ms),
+        10,
+    )
+    return True
 
 
 # ----------------------------------------------------------------------------------------- startup
@@ -456,6 +534,7 @@ PARTS = {
     "startup": part_startup,
     "parametric": part_parametric,
     "labels": part_labels,
+    "profile": part_profile,
 }
 
 
