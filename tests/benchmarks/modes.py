@@ -258,16 +258,19 @@ def part_single(args) -> bool:
     print(f"libration_model (build)            : {med['build'] * 1e3:8.3f} ms")
     print(f"build + modes, fast ({how})       : {med['fast'] * 1e3:8.3f} ms")
     print(f"build + modes, homotopy            : {med['homotopy'] * 1e3:8.3f} ms")
-    print(f"build + modes, continuation (today): {med['today'] * 1e3:8.3f} ms")
+    print(f"build + modes, method=continuation : {med['today'] * 1e3:8.3f} ms")
     print(
         f"fastest rounds (least disturbed by the other processes): eig {low['eig'] * 1e3:.3f} ms, build "
-        f"{low['build'] * 1e3:.3f} ms, fast {low['fast'] * 1e3:.3f} ms, today {low['today'] * 1e3:.1f} ms; "
-        f"today / fast {low['today'] / low['fast']:.1f}, fast / eig {low['fast'] / low['eig']:.1f}"
+        f"{low['build'] * 1e3:.3f} ms, fast {low['fast'] * 1e3:.3f} ms, continuation {low['today'] * 1e3:.1f} ms; "
+        f"continuation / fast {low['today'] / low['fast']:.1f}, fast / eig {low['fast'] / low['eig']:.1f}"
     )
     print(f"fast <= 5 ms                       : {verdict(med['fast'] <= 5e-3)}")
-    print(f"today / fast = {r_today:7.1f}  (median of per-round ratios; target >= 50: {verdict(r_today >= 50)})")
+    print(
+        f"continuation / fast = {r_today:7.1f}  (median of per-round ratios; for information: the continuation "
+        "shares the faster assembly; the >= 50x target is against the path as filed, --part original)"
+    )
     print(f"fast / eig   = {r_eig:7.1f}  (median of per-round ratios; target <= 50: {verdict(r_eig <= 50)})")
-    return med["fast"] <= 5e-3 and r_today >= 50 and r_eig <= 50
+    return med["fast"] <= 5e-3 and r_eig <= 50
 
 
 # ----------------------------------------------------------------------------------------- batch
