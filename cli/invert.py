@@ -40,29 +40,42 @@ def _free(items: tuple[str, ...]) -> dict[str, str]:
 )
 @click.option("--steps", type=click.IntRange(1, 10_000_000), default=2000, show_default=True, help="Longest chain.")
 @click.option("--seed", type=int, default=0, show_default=True, help="Random seed (same seed, same chain).")
-@click.option("--scheduler", default=None, metavar="ADDRESS", help="Studies engine scheduler (not available yet).")
+@click.option(
+    "--scheduler",
+    default=None,
+    metavar="ADDRESS",
+    help="Evaluate the walkers on this Dask scheduler (or scheduler file).",
+)
+@click.option(
+    "--workers",
+    type=click.IntRange(0, 1024),
+    default=None,
+    help="Evaluate the walkers on a local Dask cluster of N processes (default 0: in this process).",
+)
+@click.option("--map-only", "map_only", is_flag=True, help="The MAP and its Laplace covariance only (no chain).")
 @click.option("--resume", is_flag=True, help="Continue the chain checkpointed beside --out.")
 @click.option("--out", default=None, type=click.Path(dir_okay=False), help="Posterior netCDF (.nc) or Zarr (.zarr).")
 @click.option("--plot", default=None, type=click.Path(dir_okay=False), help="Corner plot and posterior predictive.")
 @quiet_option
 @format_option(choices=("table", "json"))
 def invert(
-    body, free, observations, only, rheology, sets, walkers, steps, seed, scheduler, resume, out, plot, quiet, fmt
-):
+    body, free, observations, only, rheology, sets, walkers, steps, seed, scheduler, workers, map_only, resume, out,
+    plot, quiet, fmt,
+):  # fmt: skip
     """Posterior of BODY's free table entries given its observations (MAP, then emcee)."""
     from freqlib.catalogue.observations import load_observations
     from freqlib.foundation.errors import ParameterError
     from freqlib.inference.invert import invert as run
 
-    if scheduler is not None:
-        raise ParameterError("--scheduler: the studies engine is not available in this version; run without it")
+    if map_only and (resume or out is not None or plot):
+        raise ParameterError("--map-only has no chain: it takes no --resume, --out or --plot")
     if resume and out is None:
         raise ParameterError("--resume needs --out (the checkpoint is OUT.chain.h5)")
     obs = load_observations(observations or body)
     if only:
         obs = obs.select(only)
     checkpoint = None if out is None else f"{out}.chain.h5"
-    with progress_bar(steps, f"{body}: sampling", quiet=quiet) as progress:
+    with progress_bar(steps, f"{body}: sampling", quiet=quiet or map_only) as progress:
         r = run(
             body,
             obs,
@@ -74,6 +87,9 @@ def invert(
             seed=seed,
             checkpoint=checkpoint,
             resume=resume,
+            sample=not map_only,
+            scheduler=scheduler,
+            workers=workers,
             progress=progress,
         )
     if out is not None:
@@ -85,14 +101,15 @@ def invert(
     rows = [
         [p.path, p.unit, p.prior, p.map, p.map_sigma, p.median, *p.ci68, *p.ci95, p.autocorr_time] for p in r.parameters
     ]
-    state = "converged" if r.converged else "STOPPED SHORT (chain < 50 tau)"
+    state = "MAP only" if map_only else ("converged" if r.converged else "STOPPED SHORT (chain < 50 tau)")
     emit(
         fmt,
         data=r.to_dict(),
         headers=["path", "unit", "prior", "MAP", "MAP sd", "median", "16%", "84%", "2.5%", "97.5%", "tau"],
         rows=rows,
         title=f"{body}: posterior of {len(r.parameters)} entries from {len(r.observations)} observations",
-        footer=f"{state}: chain {r.chain_length} x {r.walkers} walkers, acceptance {r.acceptance:.3g}, "
-        f"MAP chi2 = {r.map_chi2:.6g}"
+        footer=f"{state}: chain {r.chain_length} x {r.walkers} walkers, acceptance "
+        + ("-" if r.acceptance is None else f"{r.acceptance:.3g}")
+        + f", MAP chi2 = {r.map_chi2:.6g}"
         + (f"; not predictable: {', '.join(n for n, _ in r.unused)}" if r.unused else ""),
     )

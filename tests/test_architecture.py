@@ -26,11 +26,11 @@ LAYERS = [
     "freemodes",
     "cassini",
     "calibration",
+    "studies",
     "inference",
     "parametric",
     "timedomain",
     "plotting",
-    "studies",
 ]
 TOP_MODULES = {"freqlib", "freqlib._version"}
 

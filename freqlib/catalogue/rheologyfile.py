@@ -101,6 +101,10 @@ def _kv(tab: Mapping[str, Any], section: str, reader: TomlReader, body) -> Kelvi
     )
 
 
+def _field_type(cls, name: str):
+    return next((f.type for f in dataclasses.fields(cls) if f.name == name), None)
+
+
 def parse_rheology(tab: Mapping[str, Any], section: str, reader: TomlReader, body):
     """Build the rheology described by ``tab`` (a ``[rheology]``-like table) for ``body``."""
     model = reader.plain(tab, section, "model", str, required=True)
@@ -125,11 +129,15 @@ def parse_rheology(tab: Mapping[str, Any], section: str, reader: TomlReader, bod
                     kw[f] = reader.quantity(tab, section, f, _si_dimension(f))
             return cls(**kw)
         keys = [k for k in tab if k not in ("model", "note")]
+        # an element list of one element may be a number (then it is a settable entry, rheology.KEY)
+        lists = {key for f, key, _ in cls._SCALING if "tuple" in str(_field_type(cls, f))}
         kw = {}
         for k in keys:
             entry = tab[k]
             if isinstance(entry, dict) and isinstance(entry.get("value"), list):
                 kw[k] = reader.quantity_list(tab, section, k, "1")
+            elif k in lists:
+                kw[k] = (reader.quantity(tab, section, k, "1"),)
             else:
                 kw[k] = reader.quantity(tab, section, k, "1")
         return cls.from_nondimensional(body.omega, **kw)

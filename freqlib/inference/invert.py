@@ -28,6 +28,7 @@ kept).
 
 from __future__ import annotations
 
+import contextlib
 import json
 import math
 import os
@@ -36,13 +37,14 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from freqlib.catalogue.bodyfile import load_body
+from freqlib.catalogue.bodyfile import body_from_doc, table_text
 from freqlib.catalogue.observations import ObservationSet, load_observations
 from freqlib.catalogue.rheologyfile import resolve_rheology
+from freqlib.catalogue.tomlvalues import parse_toml
 from freqlib.foundation.errors import ConvergenceError, FreqlibError, ParameterError, check_type
 from freqlib.inference.predict import Predictor
 from freqlib.inference.priors import Prior, parse_prior
-from freqlib.inference.sensitivities import table_entries
+from freqlib.inference.sensitivities import entries_with_overrides, unknown_entry
 
 #: the chain must be this many integrated autocorrelation times long to be "converged" (emcee's advice)
 CONVERGENCE = 50
@@ -69,18 +71,23 @@ class Problem:
         self.body = body
         self.rheology = rheology
         self.overrides = dict(overrides or {})
-        entries = table_entries(body, self.overrides)
+        # the table parsed once and carried (a worker of a remote cluster needs no access to the file)
+        text, self._label, self._strict = table_text(body)
+        self._doc = parse_toml(text, self._label)
+        entries = entries_with_overrides(body, self.overrides)
         self.paths = list(free)
         self.units = []
         self.priors: list[Prior] = []
         for path in self.paths:
             if path not in entries:
-                raise ParameterError(f"--free {path}: not a numeric entry of the table (entries: {', '.join(entries)})")
-            value, unit = entries[path]
+                raise ParameterError(f"--free {path}: {unknown_entry(path, entries)}")
+            e = entries[path]
             pr = free[path]
-            self.priors.append(pr if isinstance(pr, Prior) else parse_prior(str(pr), path, value=value))
-            self.units.append(unit)
-        self.table_values = np.array([entries[p][0] for p in self.paths])
+            self.priors.append(
+                pr if isinstance(pr, Prior) else parse_prior(str(pr), path, value=e.value, uncertainty=e.sigma)
+            )
+            self.units.append(e.unit)
+        self.table_values = np.array([entries[p].value for p in self.paths])
         base = self._predictor(self.table_values)
         self.observations, self.unused = [], []
         for o in observations:
@@ -103,7 +110,7 @@ class Problem:
         ov = dict(self.overrides)
         for path, unit, v in zip(self.paths, self.units, p):
             ov[path] = {"value": float(v), "unit": unit}
-        b = load_body(self.body, overrides=ov)
+        b = body_from_doc(self._doc, self._label, strict=self._strict, overrides=ov)
         return Predictor(b, resolve_rheology(b, self.rheology) if self.rheology is not None else None)
 
     # the statistics ----------------------------------------------------------
@@ -286,7 +293,20 @@ def sample_posterior(
     else:
         rng = np.random.default_rng(seed)
         state = x0 + scale * rng.standard_normal((walkers, ndim))
-    tau = np.full(ndim, np.inf)
+    from threadpoolctl import threadpool_limits
+
+    # in process, one BLAS thread, as on the engine's workers (the same numbers); set once for the run
+    # (threadpool_limits costs ~1 ms: per evaluation it would dominate a cheap likelihood)
+    limits = threadpool_limits(1) if map_fn is map else contextlib.nullcontext()
+    with limits:
+        state, done, tau, converged = _run(sampler, state, done, steps, seed, progress)
+    chain = sampler.get_chain()
+    return Chain(chain, sampler.get_log_prob(), float(np.mean(sampler.acceptance_fraction)), np.asarray(tau), converged)
+
+
+def _run(sampler, state, done: int, steps: int, seed: int, progress):
+    """Chunks of :data:`CHUNK` steps until ``steps`` or 50 τ (module docstring)."""
+    tau = np.full(sampler.ndim, np.inf)
     converged = False
     while done < steps:
         n = min(CHUNK, steps - done)
@@ -295,12 +315,42 @@ def sample_posterior(
         done += n
         if progress is not None:
             progress(n)
-        tau = sampler.get_autocorr_time(tol=0)
+        tau = _autocorr_time(sampler)
         if np.all(np.isfinite(tau)) and done >= CONVERGENCE * float(np.max(tau)):
             converged = True
             break
-    chain = sampler.get_chain()
-    return Chain(chain, sampler.get_log_prob(), float(np.mean(sampler.acceptance_fraction)), np.asarray(tau), converged)
+    return state, done, tau, converged
+
+
+def _autocorr_time(sampler) -> np.ndarray:
+    """emcee's integrated autocorrelation time of each coordinate, ``inf`` where the chain is too
+    short or does not move (emcee divides by a zero variance there)."""
+    with np.errstate(invalid="ignore", divide="ignore"):
+        tau = np.asarray(sampler.get_autocorr_time(tol=0), dtype=float)
+    return np.where(np.isfinite(tau), tau, np.inf)
+
+
+def _apply_batch(item) -> list:
+    """One task of the engine: the log-posterior of a batch of walkers (``(fn, thetas)``)."""
+    fn, thetas = item
+    return [fn(t) for t in thetas]
+
+
+def engine_map(client) -> Callable:
+    """A ``map_fn`` that evaluates the walkers on the studies engine (``client`` of
+    :func:`freqlib.studies.engine.connect`): the walkers cut into one contiguous batch per
+    worker thread, each batch a task, the results in the walkers' order -- so the chain does
+    not depend on the number of workers."""
+    from freqlib.studies.engine import map_chunks, n_threads
+
+    def mapped(fn: Callable, items) -> list:
+        items = list(items)
+        k = max(1, min(n_threads(client), len(items)))
+        batches = [b.tolist() for b in np.array_split(np.arange(len(items)), k) if b.size]
+        out = map_chunks(_apply_batch, [(fn, [items[i] for i in b]) for b in batches], client=client)
+        return [v for batch in out for v in batch]
+
+    return mapped
 
 
 def _first_difference(a: str, b: str) -> str:
@@ -321,10 +371,10 @@ class ParameterSummary:
     unit: str
     prior: str
     map: float
-    median: float
-    ci68: tuple[float, float]
-    ci95: tuple[float, float]
-    autocorr_time: float
+    median: float | None  #: None in a MAP-only run (``sample=False``), as the intervals and τ
+    ci68: tuple[float, float] | None
+    ci95: tuple[float, float] | None
+    autocorr_time: float | None
     map_sigma: float  #: Laplace standard deviation at the MAP (in the entry's unit, linearised)
 
     def to_dict(self) -> dict:
@@ -334,11 +384,16 @@ class ParameterSummary:
             "prior": self.prior,
             "map": self.map,
             "median": self.median,
-            "ci68": list(self.ci68),
-            "ci95": list(self.ci95),
-            "autocorr_time": self.autocorr_time,
-            "map_sigma": self.map_sigma,
+            "ci68": None if self.ci68 is None else list(self.ci68),
+            "ci95": None if self.ci95 is None else list(self.ci95),
+            "autocorr_time": _finite(self.autocorr_time),
+            "map_sigma": _finite(self.map_sigma),
         }
+
+
+def _finite(v: float | None) -> float | None:
+    """JSON has no infinity: a τ or σ that is not finite is null."""
+    return v if v is not None and math.isfinite(v) else None
 
 
 @dataclass(frozen=True)
@@ -352,9 +407,9 @@ class InversionResult:
     converged: bool
     chain_length: int
     walkers: int
-    acceptance: float
+    acceptance: float | None  #: None in a MAP-only run
     map_chi2: float
-    correlation: np.ndarray
+    correlation: np.ndarray  #: of the posterior samples; of the Laplace covariance in a MAP-only run
     map_covariance: np.ndarray  #: of the entries p (linearised from the sampling coordinates)
     samples: np.ndarray = field(repr=False)  #: (n, ndim) posterior samples of the entries p
     predictive: np.ndarray = field(repr=False)  #: (draws, observations) predictions of posterior draws
@@ -372,7 +427,7 @@ class InversionResult:
             "convergence_rule": f"chain >= {CONVERGENCE} x the largest integrated autocorrelation time",
             "acceptance": self.acceptance,
             "map_chi2": self.map_chi2,
-            "correlation": self.correlation.tolist(),
+            "correlation": [[_finite(float(v)) for v in row] for row in self.correlation],
         }
 
     def to_dataset(self):
@@ -418,6 +473,9 @@ def invert(
     seed: int = 0,
     checkpoint: str | None = None,
     resume: bool = False,
+    sample: bool = True,
+    scheduler: str | None = None,
+    workers: int | None = None,
     map_fn: Callable = map,
     progress: Callable[[int], None] | None = None,
     predictive_draws: int = 50,
@@ -425,8 +483,15 @@ def invert(
     """The posterior of the ``free`` table entries given ``observations`` (module docstring).
 
     ``free``: {path: prior} with priors as :class:`Prior` or text (``uniform:A:B``,
-    ``loguniform:A:B``, ``normal:MEAN:SD``, ``sigma``), in the entry's table unit;
-    ``observations``: a set, a name or a path (default: the body's bundled table).
+    ``loguniform:A:B``, ``normal:MEAN:SD``, ``sigma``), in the entry's table unit -- any settable
+    entry (:func:`freqlib.catalogue.entries.table_entries`: ``SECTION.KEY``, ``rheology.KEY``,
+    ``rheologies.NAME.KEY``, ``inpop19a.KEY``);
+    ``observations``: a set, a name or a path (default: the body's bundled table);
+    ``sample=False``: the MAP and its Laplace covariance only (no chain);
+    ``scheduler`` (a Dask address or scheduler file) or ``workers`` (a local cluster of that
+    many processes, one BLAS thread each): the walkers' likelihoods evaluated on the studies
+    engine (:func:`engine_map`); by default (``workers`` None or 0) in this process.  The chain
+    is the same either way.
     """
     check_type("body", body, (str, os.PathLike), "a bundled body's name or a body file's path")
     if observations is not None:
@@ -438,6 +503,16 @@ def invert(
             raise ParameterError(f"{arg} must be an integer >= {least}, got {value!r}")
     if walkers is not None and (isinstance(walkers, bool) or not isinstance(walkers, int) or walkers < 2):
         raise ParameterError(f"walkers must be an integer >= 2, got {walkers!r}")
+    check_type("sample", sample, bool, "True or False")
+    if scheduler is not None:
+        check_type("scheduler", scheduler, (str, os.PathLike), "a Dask scheduler address or scheduler file")
+    if workers is not None and (isinstance(workers, bool) or not isinstance(workers, int) or workers < 0):
+        raise ParameterError(f"workers must be an integer >= 0 (0: in this process), got {workers!r}")
+    if scheduler is not None and workers is not None:
+        raise ParameterError("workers applies to a local cluster; with scheduler the cluster has its own workers")
+    workers = None if workers == 0 else workers
+    if (scheduler is not None or workers is not None) and map_fn is not map:
+        raise ParameterError("give either map_fn or scheduler/workers, not both")
     if observations is None or isinstance(observations, (str, os.PathLike)):
         name = os.fspath(body) if observations is None else observations
         if observations is None and not isinstance(body, str):
@@ -449,6 +524,35 @@ def invert(
     x_map, cov_x, chi2 = maximum_a_posteriori(problem, x0)
     ndim = len(x_map)
     walkers = walkers if walkers is not None else max(8, 2 * ndim + 2 + (2 * ndim) % 2)
+    dp = np.array([np.exp(x) if pr.log_space else 1.0 for pr, x in zip(problem.priors, x_map)])
+    cov_p = cov_x * np.outer(dp, dp)
+    p_map = problem.to_p(x_map)
+    observed = np.array([[o.value, o.sigma_minus, o.sigma_plus] for o in problem.observations])
+    if not sample:
+        return _map_only(body, problem, p_map, cov_p, chi2, walkers, observed)
+    if scheduler is None and workers is None:
+        return _posterior(
+            body, problem, x_map, cov_x, chi2, walkers, observed, steps=steps, seed=seed, checkpoint=checkpoint,
+            resume=resume, map_fn=map_fn, progress=progress, predictive_draws=predictive_draws,
+        )  # fmt: skip
+    from freqlib.studies.engine import connect
+
+    with connect(None if scheduler is None else os.fspath(scheduler), workers) as client:
+        return _posterior(
+            body, problem, x_map, cov_x, chi2, walkers, observed, steps=steps, seed=seed, checkpoint=checkpoint,
+            resume=resume, map_fn=engine_map(client), progress=progress, predictive_draws=predictive_draws,
+        )  # fmt: skip
+
+
+def _posterior(
+    body, problem: Problem, x_map, cov_x, chi2: float, walkers: int, observed, *,
+    steps: int, seed: int, checkpoint, resume: bool, map_fn: Callable, progress, predictive_draws: int,
+) -> InversionResult:  # fmt: skip
+    """Steps 3-4 of :func:`invert`: the chain from the MAP and its summary."""
+    ndim = len(x_map)
+    dp = np.array([np.exp(x) if pr.log_space else 1.0 for pr, x in zip(problem.priors, x_map)])
+    cov_p = cov_x * np.outer(dp, dp)
+    p_map = problem.to_p(x_map)
     sd = np.sqrt(np.clip(np.diag(cov_x), 0, np.inf))
     lo, hi = problem.bounds_x()
     width = np.where(np.isfinite(hi - lo), hi - lo, np.inf)
@@ -468,9 +572,6 @@ def invert(
     )
     flat_x = chain.flat()
     flat_p = np.array([problem.to_p(x) for x in flat_x])
-    dp = np.array([np.exp(x) if pr.log_space else 1.0 for pr, x in zip(problem.priors, x_map)])
-    cov_p = cov_x * np.outer(dp, dp)
-    p_map = problem.to_p(x_map)
     summaries = []
     for i, (path, unit, pr) in enumerate(zip(problem.paths, problem.units, problem.priors)):
         q = np.percentile(flat_p[:, i], [2.5, 16, 50, 84, 97.5])
@@ -491,7 +592,6 @@ def invert(
     rng = np.random.default_rng(seed)
     draws = flat_x[rng.choice(len(flat_x), size=min(predictive_draws, len(flat_x)), replace=False)]
     predictive = np.array(list(map_fn(problem.predictions, list(draws))))
-    observed = np.array([[o.value, o.sigma_minus, o.sigma_plus] for o in problem.observations])
     return InversionResult(
         body=os.fspath(body),
         parameters=tuple(summaries),
@@ -506,5 +606,43 @@ def invert(
         map_covariance=cov_p,
         samples=flat_p,
         predictive=predictive,
+        observed=observed,
+    )
+
+
+def _map_only(body, problem: Problem, p_map, cov_p, chi2: float, walkers: int, observed) -> InversionResult:
+    """The result of ``invert(sample=False)``: the MAP, its Laplace σ and correlation, no chain."""
+    ndim = len(p_map)
+    sd = np.sqrt(np.clip(np.diag(cov_p), 0, np.inf))
+    finite = np.all(np.isfinite(cov_p)) and np.all(sd > 0)
+    corr = cov_p / np.outer(sd, sd) if finite else np.full((ndim, ndim), np.nan)
+    summaries = tuple(
+        ParameterSummary(
+            path,
+            unit,
+            pr.describe(),
+            float(p_map[i]),
+            None,
+            None,
+            None,
+            None,
+            float(sd[i]) if math.isfinite(cov_p[i, i]) else math.inf,
+        )  # fmt: skip
+        for i, (path, unit, pr) in enumerate(zip(problem.paths, problem.units, problem.priors))
+    )
+    return InversionResult(
+        body=os.fspath(body),
+        parameters=summaries,
+        observations=tuple(o.name for o in problem.observations),
+        unused=tuple((o.name, r or "") for o, r in problem.unused),
+        converged=False,
+        chain_length=0,
+        walkers=walkers,
+        acceptance=None,
+        map_chi2=chi2,
+        correlation=np.atleast_2d(corr),
+        map_covariance=cov_p,
+        samples=np.empty((0, ndim)),
+        predictive=np.empty((0, len(problem.observations))),
         observed=observed,
     )

@@ -19,16 +19,16 @@ damping rate ν = −Re λ, or an observable's predicted value.
 
 from __future__ import annotations
 
+import dataclasses
 import os
-import tomllib
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from freqlib.catalogue.bodyfile import SECTIONS, _resolve, expand_inpop19a, load_body
+from freqlib.catalogue.bodyfile import load_body
+from freqlib.catalogue.entries import TableEntry, table_entries
 from freqlib.catalogue.rheologyfile import resolve_rheology
-from freqlib.catalogue.tomlvalues import TomlReader
 from freqlib.foundation.errors import ParameterError
 from freqlib.foundation.results import Result
 
@@ -37,32 +37,40 @@ STEP = 1e-5
 ROTATIONAL = ("libration_in_longitude", "wobble", "free_libration_in_latitude", "nearly_diurnal_free_wobble")
 
 
-def table_entries(name_or_path, overrides: Mapping | None = None) -> dict[str, tuple[float, str]]:
-    """``{"section.key": (value, unit)}`` of the numeric, settable entries of a body table
-    (after the INPOP19a expansion and ``overrides``), in the table's own units."""
-    text, label, strict = _resolve(name_or_path)
-    doc = tomllib.loads(text)
-    reader = TomlReader(label, strict=strict)
-    if "inpop19a" in doc:
-        doc = expand_inpop19a(doc, reader)
-    out = {}
-    for section, keys in SECTIONS.items():
-        tab = doc.get(section)
-        if not isinstance(tab, dict):
-            continue
-        for key, dim in keys.items():
-            e = tab.get(key)
-            if dim is None or not isinstance(e, dict):
-                continue
-            v = e.get("value")
-            if isinstance(v, (int, float)) and not isinstance(v, bool):
-                out[f"{section}.{key}"] = (float(v), str(e.get("unit", "1")))
+def entries_with_overrides(name_or_path, overrides: Mapping | None = None) -> dict[str, TableEntry]:
+    """The settable entries of a body table (:func:`freqlib.catalogue.entries.table_entries`: every
+    ``SECTION.KEY``, ``rheology.KEY``, ``rheologies.NAME.KEY``, ``inpop19a.KEY``) with ``overrides``
+    (``{path: value or {"value", "unit"}}``, as ``load_body(overrides=)``) in place of their values."""
+    out = dict(table_entries(name_or_path))
     for path, v in (overrides or {}).items():
+        old = out.get(path)
         if isinstance(v, Mapping):
-            out[path] = (float(v["value"]), str(v.get("unit", "1")))
+            value, unit = float(v["value"]), str(v.get("unit", "1"))
         else:
-            out[path] = (float(v), out.get(path, (0.0, "1"))[1])
+            value, unit = float(v), (old.unit if old is not None else "1")
+        out[path] = (
+            dataclasses.replace(old, value=value, unit=unit, source="override", sigma=None)
+            if old is not None
+            else TableEntry(path, value, unit, "override")
+        )
     return out
+
+
+def unknown_entry(path: str, entries: Mapping[str, TableEntry]) -> str:
+    """Why ``path`` is not among ``entries``, naming the valid ones of its section (one short line)."""
+    section = path.rpartition(".")[0]
+    near = [p for p in entries if p.rpartition(".")[0] == section]
+    if near:
+        return f"not a numeric entry of the table (the entries of {section}: {', '.join(near)})"
+    sections = sorted({p.rpartition(".")[0] for p in entries})
+    return f"not a numeric entry of the table (its sections: {', '.join(sections)})"
+
+
+def default_parameters(entries: Mapping[str, TableEntry]) -> list[str]:
+    """The entries :func:`sensitivities` differentiates by default: the nonzero ones of the body's
+    sections and its default ``[rheology]`` (not the ``inpop19a.*`` inputs, which the derived
+    entries already represent, nor the named ``rheologies.*``)."""
+    return [p for p, e in entries.items() if e.value != 0.0 and not p.startswith(("inpop19a.", "rheologies."))]
 
 
 @dataclass(frozen=True)
@@ -189,16 +197,14 @@ def sensitivities(
     if not isinstance(body, (str, os.PathLike)):
         raise ParameterError("sensitivities need the body's table (a bundled name or a path), not a Body record")
     base = dict(overrides or {})
-    entries = table_entries(body, base)
+    entries = entries_with_overrides(body, base)
     if params is None:
-        params = [p for p, (v, _) in entries.items() if v != 0.0]
+        params = default_parameters(entries)
     params = list(params)
     for p in params:
         if p not in entries:
-            raise ParameterError(
-                f"parameter {p!r}: not a numeric entry of the {body} table (entries: {', '.join(entries)})"
-            )
-        if entries[p][0] == 0.0:
+            raise ParameterError(f"parameter {p!r}: {unknown_entry(p, entries)}")
+        if entries[p].value == 0.0:
             raise ParameterError(f"parameter {p!r} is 0 in the table: its logarithmic sensitivity is undefined")
     b0 = load_body(body, overrides=base)
     m0 = _model(b0, rheology)
@@ -226,7 +232,7 @@ def sensitivities(
     d_obs: list[dict[str, float | None]] = [{} for _ in obs]
     e0 = m0.descriptor.E
     for p in params:
-        val, unit = entries[p]
+        val, unit = entries[p].value, entries[p].unit
         h = step * abs(val)
         bp = load_body(body, overrides={**base, p: {"value": val + h, "unit": unit}})
         bm = load_body(body, overrides={**base, p: {"value": val - h, "unit": unit}})
@@ -254,4 +260,4 @@ def sensitivities(
                 d_obs[i][p] = None if a is None or b is None or q0 is None or q0 == 0 else val * (a - b) / (2 * h) / q0
     modes_out = tuple(ModeSensitivity(name, lam_si, d_lam[name], d_fd[name]) for name, lam_si, _ in picked)
     obs_out = tuple(ObservableSensitivity(o.name, o.kind, obs_base[i], d_obs[i]) for i, o in enumerate(obs))
-    return SensitivityResult(b0.name, tuple((p, entries[p][0], entries[p][1]) for p in params), modes_out, obs_out)
+    return SensitivityResult(b0.name, tuple((p, entries[p].value, entries[p].unit) for p in params), modes_out, obs_out)

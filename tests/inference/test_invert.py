@@ -128,7 +128,7 @@ def test_save_netcdf(mercury_run, tmp_path):
         ({"bulk.polar_moment": "uniform:0.4:0.5"}, ["no support", "0.3433"]),
         ({"bulk.polar_moment": "beta:1:2"}, ["unknown prior"]),
         ({"bulk.polar_moment": "normal:0.34:0"}, ["standard deviation"]),
-        ({"bulk.polar_moment": "sigma"}, ["no uncertainty"]),
+        ({"core.mantle_fraction": "sigma"}, ["no uncertainty"]),  # Mercury's polar moment has one now
         ({"core.flattening": "uniform:0:1e-3"}, ["no observation constrains core.flattening"]),
         ({"core.nothing": "uniform:0:1"}, ["not a numeric entry"]),
     ],
@@ -138,6 +138,22 @@ def test_bad_input(mercury_obs, free, words):
         invert("mercury", mercury_obs, free, steps=10)
     for w in words:
         assert w in str(exc.value)
+
+
+def test_sigma_prior_is_the_entrys_own_uncertainty(mercury_obs):
+    # Mercury's table: bulk.polar_moment = 0.3433 with sigma 0.0102 (Baland et al. 2017); the prior
+    # "sigma" is N(0.3433, 0.0102), a normal prior whose residual enters the MAP: the MAP is the
+    # precision-weighted mean of the two data and the prior (exact for this linear problem)
+    from freqlib.inference.invert import Problem
+
+    pb = Problem("mercury", mercury_obs, {"bulk.polar_moment": "sigma"})
+    assert (pb.priors[0].kind, pb.priors[0].a, pb.priors[0].b) == ("normal", 0.3433, 0.0102)
+    r = invert("mercury", mercury_obs, {"bulk.polar_moment": "sigma"}, sample=False)
+    w = np.array([1 / 0.014**2, 1 / (0.005 / 3) ** 2, 1 / 0.0102**2])
+    mean = (w @ np.array([0.346, 0.333, 0.3433])) / w.sum()
+    assert r.parameters[0].map == pytest.approx(mean, rel=1e-9)
+    assert r.parameters[0].map_sigma == pytest.approx(w.sum() ** -0.5, rel=1e-6)
+    assert r.parameters[0].median is None and r.chain_length == 0 and r.acceptance is None
 
 
 def test_cli_invert(tmp_path):
