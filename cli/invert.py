@@ -98,8 +98,10 @@ def invert(
         from freqlib.plotting.observations import inversion_plot
 
         save_figure(inversion_plot(r)[0], plot)
+    none = (None, None)  # a MAP-only run has no intervals
     rows = [
-        [p.path, p.unit, p.prior, p.map, p.map_sigma, p.median, *p.ci68, *p.ci95, p.autocorr_time] for p in r.parameters
+        [p.path, p.unit, p.prior, p.map, p.map_sigma, p.median, *(p.ci68 or none), *(p.ci95 or none), p.autocorr_time]
+        for p in r.parameters
     ]
     state = "MAP only" if map_only else ("converged" if r.converged else "STOPPED SHORT (chain < 50 tau)")
     emit(

@@ -27,6 +27,8 @@ ARGS = {
     "omegaxy": ["--years", "2"],
     "parametric_maps": ["--n", "60", "30"],
     "study_moon": ["--samples", "2000", "--workers", "0"],
+    "invert_mercury": ["--steps", "6000"],
+    "invert_moon": ["--steps", "5000"],
 }
 
 
