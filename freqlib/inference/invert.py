@@ -372,11 +372,11 @@ class ParameterSummaryDict(TypedDict):
     unit: str
     prior: str
     map: float
-    median: float
-    ci68: list[float]
-    ci95: list[float]
-    autocorr_time: float
-    map_sigma: float
+    median: float | None  #: None in a MAP-only run, as the intervals and tau
+    ci68: list[float] | None
+    ci95: list[float] | None
+    autocorr_time: float | None  #: None also where it is not finite
+    map_sigma: float | None
 
 
 class UnusedObservationDict(TypedDict):
@@ -393,9 +393,9 @@ class InversionResultDict(TypedDict):
     chain_length: int
     walkers: int
     convergence_rule: str
-    acceptance: float
+    acceptance: float | None
     map_chi2: float
-    correlation: list[list[float]]
+    correlation: list[list[float | None]]
 
 
 @dataclass(frozen=True)
