@@ -37,6 +37,7 @@ from freqlib.foundation.errors import ConvergenceError, ParameterError
 from freqlib.foundation.parsing import half_unit_of_last_digit
 from freqlib.foundation.results import Result
 from freqlib.foundation.roots import central_jacobian
+from freqlib.foundation.units import period_of, quality_factor_of
 from freqlib.freemodes.closedforms import closed_forms
 from freqlib.freemodes.exact import mode_eigenvalue
 from freqlib.rheology import Andrade, GeneralizedMaxwell, GeneralizedVoigt, KelvinVoigt
@@ -229,12 +230,12 @@ def predict(body: Body, rh, obs, method: str) -> list[tuple[str, float, float, f
                     (
                         f"{o.mode} period (s)",
                         o.period,
-                        2 * math.pi / abs(lam.imag),
+                        period_of(lam.imag),
                         o.sigma if o.sigma is not None else o.period,
                     )
                 )
-            else:
-                q = abs(lam.imag) / (-2 * lam.real) if lam.real < 0 else math.inf
+            else:  # a growing or undamped mode has no finite Q to fit
+                q = (quality_factor_of(lam) or 0.0) if lam.real < 0 else math.inf
                 out.append((f"{o.mode} Q", o.q, q, o.sigma if o.sigma is not None else o.q))
         else:
             tau = rh.tau(derived.gravitational_modulus(body))
@@ -462,8 +463,8 @@ def _predictions(body: Body, rh, method: str) -> dict:
     try:
         for mth in ("formula", "eigen"):
             lam = _mode(body, rh, "wobble", mth)
-            predicted[f"chandler_period_days_{mth}"] = 2 * math.pi / abs(lam.imag) / 86400
-            predicted[f"chandler_q_{mth}"] = abs(lam.imag) / (-2 * lam.real)
+            predicted[f"chandler_period_days_{mth}"] = period_of(lam.imag, "day")
+            predicted[f"chandler_q_{mth}"] = quality_factor_of(lam)
         predicted["chandler_period_days"] = predicted[f"chandler_period_days_{method}"]
         predicted["chandler_q"] = predicted[f"chandler_q_{method}"]
     except (ParameterError, ConvergenceError):

@@ -30,8 +30,7 @@ from freqlib.cassini.guiding import GuidingMotion, OffsetSet, guiding_motion
 from freqlib.foundation.errors import ConvergenceError, ParameterError, show
 from freqlib.foundation.roots import central_jacobian
 from freqlib.rheology.love import compliance
-from freqlib.tides.coefficients import tidal_coefficients
-from freqlib.tides.hansen import hansen
+from freqlib.tides.coefficients import tidal_coefficients, tidal_prefactors
 
 
 def _core(body: Body, core: bool):
@@ -80,9 +79,8 @@ def _resonant_parts(body: Body, g: GuidingMotion, c: complex):
     orbit = _resonant_orbit(body)
     pm = orbit.point_masses[0]
     w = body.omega
-    k = 1.5 * pm.gm / (pm.semi_major_axis**3 * w * w)
-    x0 = float(hansen(-3, 0, 0, pm.eccentricity))
-    xs = float(hansen(-3, 2, orbit.resonance, pm.eccentricity))
+    pf = tidal_prefactors(pm.gm, pm.semi_major_axis, pm.eccentricity, orbit.resonance)
+    k, x0, xs = pf.strength / (w * w), pf.x0, pf.xs
     chi = g.chi_p
     assert chi is not None  # the guiding motion of a resonant body has χ_p
     t = tidal_coefficients(body)
@@ -174,9 +172,8 @@ def boue_residual(body: Body, g: GuidingMotion, dm: float, dc: float) -> np.ndar
     pm = orbit.point_masses[0]
     w, fc = body.omega, body.core.flattening
     ell = derived.ellipticities(body)
-    x0 = float(hansen(-3, 0, 0, pm.eccentricity))
-    xs = float(hansen(-3, 2, orbit.resonance, pm.eccentricity))
-    k = 1.5 * pm.gm / (pm.semi_major_axis**3 * w * w)
+    pf = tidal_prefactors(pm.gm, pm.semi_major_axis, pm.eccentricity, orbit.resonance)
+    k, x0, xs = pf.strength / (w * w), pf.x0, pf.xs
     a = g.chi_p - dm
     pe = k * (
         ell.alpha_e * x0 * math.cos(a) * math.sin(a) + ell.gamma / 4 * xs * (1 + math.cos(a)) * math.sin(a)

@@ -12,12 +12,12 @@ from typing import TypedDict
 
 import numpy as np
 
-from freqlib.bodies import derived
-from freqlib.bodies.records import Body, require_body
-from freqlib.foundation.errors import ParameterError, show
+from freqlib.bodies.records import Body
+from freqlib.foundation.errors import ParameterError, check_type, show
 from freqlib.foundation.results import Result
-from freqlib.tides.coefficients import nonresonant_strength, solve_peale
-from freqlib.tides.hansen import hansen
+from freqlib.linear.model import LibrationModel
+from freqlib.tides.coefficients import nonresonant_strength, pealeanalogue_precession_rate, solve_peale
+from freqlib.tides.derived import DerivedQuantities, require_derived
 
 #: the offsets are a perturbation of a Cassini state with a small obliquity: the seed
 #: (Appendix Boue) keeps only the states with obliquity χ_p below π/2 that continue χ_p = 0,
@@ -129,14 +129,24 @@ def _require_orbit(body: Body):
     return body.orbit
 
 
-def guiding_motion(body: Body) -> GuidingMotion:
-    """The guiding motion of ``body``'s Cassini state (module docstring)."""
-    require_body(body)
+def guiding_motion(what: Body | LibrationModel, derived: DerivedQuantities | None = None) -> GuidingMotion:
+    """The guiding motion of the Cassini state (module docstring) of a body or of a model's body.
+
+    A model brings its derived quantities (``model.derived``, computed once); with a body,
+    ``derived`` is the body's :class:`~freqlib.tides.derived.DerivedQuantities` if the caller has
+    them (else they are computed here).
+    """
+    check_type("body", what, (Body, LibrationModel), "a Body (freqlib.load_body) or a LibrationModel")
+    if isinstance(what, LibrationModel):
+        body, derived = what.body, what.derived
+    else:
+        body = what
     orbit = _require_orbit(body)
+    dq = require_derived(body, derived)
     w = body.omega
-    ell = derived.ellipticities(body)
+    ell = dq.ellipticities
     if orbit.resonance is not None:
-        cs = solve_peale(body)
+        cs = dq.cassini or solve_peale(body, dq.prefactors)
         roots = tuple(cs.roots)
         if not (cs.chi_p < MAX_OBLIQUITY and 0.0 < cs.theta_g < MAX_OBLIQUITY):
             listed = ", ".join(f"{r:.6g}" for r in roots)
@@ -145,10 +155,9 @@ def guiding_motion(body: Body) -> GuidingMotion:
                 f"< pi/2 with 0 < theta_g < pi/2); roots chi found (rad, theta_g = chi + "
                 f"iota_p): {listed}"
             )
-        pm = orbit.point_masses[0]
-        k = 1.5 * pm.gm / pm.semi_major_axis**3
-        x0 = float(hansen(-3, 0, 0, pm.eccentricity))
-        xs = float(hansen(-3, 2, orbit.resonance, pm.eccentricity))
+        pf = dq.prefactors
+        assert pf is not None  # a resonant body has them
+        k, x0, xs = pf.strength, pf.x0, pf.xs
         chi, theta = cs.chi_p, cs.theta_g
         s, c = math.sin(chi), math.cos(chi)
         psidot, phidot = cs.precession_rate, cs.phidot
@@ -178,11 +187,10 @@ def guiding_motion(body: Body) -> GuidingMotion:
             f"body {show(body.name)}: orbit.obliquity must be in (0, pi/2) for the offsets, got {show(theta)} rad"
         )
     ssum = sum(nonresonant_strength(pm, w) for pm in orbit.point_masses)
-    # eq pealeanalogue, ψ̇ (ω - ψ̇ cos θ) = -ᾱe ω² cos θ Σ s_β: the root that vanishes with Σ s_β
-    kk = ell.alpha_e * w * w * math.cos(theta) * ssum
-    ct = math.cos(theta)
-    psidot = -2.0 * kk / (w + math.sqrt(w * w + 4.0 * kk * ct))
-    phidot = w - psidot * ct
+    # eq pealeanalogue exactly (not eq dotpsi, its first order): P = φ̇ψ̇ sin θ must be eq
+    # pealeanalogue's for the forcing of eqs ofeq2, tcore, ofeq4 (docs/cassini.md)
+    psidot = pealeanalogue_precession_rate(body, theta)
+    phidot = w - psidot * math.cos(theta)
     jj = -w * w * math.sin(2 * theta) / 4.0 * ssum  # eq avJ3
     return GuidingMotion(
         body.name, w, False, theta, None, None, psidot, phidot, psidot * phidot * math.sin(theta), 0.0, jj, jj

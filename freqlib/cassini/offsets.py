@@ -168,6 +168,8 @@ def cassini_offsets(model: LibrationModel, *, guiding: GuidingMotion | None = No
     form (``model``: :func:`freqlib.libration_model`, its rheology, rigid mantle and core)."""
     require_model(model)
     rheology = model.exact_rheology or model.rheology
+    if guiding is None:  # from the model's derived quantities (computed once)
+        guiding = guiding_motion(model)
     return _cassini_offsets(model.body, rheology, rigid=model.rigid, core=model.core, guiding=guiding)
 
 

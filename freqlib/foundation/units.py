@@ -73,6 +73,14 @@ def convert(value: float, unit: str, to: str, dimension: str) -> float:
     return to_si(value, unit, dimension) / to_si(1.0, to, dimension)
 
 
+# ---------------------------------------------------------------- λ -> period, Q, x
+# The one implementation of the conversions of an eigenvalue λ = iσ - ν (rad/s; docs/conventions.md)
+# to the figures the field reports: the period 2π/|σ|, the damping time 1/ν, Q = |σ|/(2ν) and, for the
+# diurnal modes, x = |σ|/ω - 1 (the frequency in the slow frame, in units of ω; footnote
+# librationinertial).  freqlib.freemodes.modes, freqlib.calibration.fit, freqlib.timedomain.crosscheck
+# and the summaries call these.
+
+
 def period_of(frequency, unit: str = "s"):
     """The period 2π/|σ| of the angular frequency σ (rad/s) in the time unit ``unit``; ``None``
     (array input: NaN) where σ = 0.  Works elementwise on arrays."""
@@ -85,3 +93,25 @@ def period_of(frequency, unit: str = "s"):
     f = np.abs(np.asarray(frequency, dtype=float))
     with np.errstate(divide="ignore"):
         return np.where(f > 0, 2 * math.pi / np.where(f > 0, f, 1.0) / scale, np.nan)
+
+
+def damping_time_of(decay_rate: float, unit: str = "s") -> float | None:
+    """The damping time 1/ν of the decay rate ν = -Re λ (s⁻¹) in the time unit ``unit``; ``None``
+    where ν = 0 (negative for a growing mode)."""
+    nu = float(decay_rate)
+    return 1.0 / nu / to_si(1.0, unit, "time") if nu else None
+
+
+def quality_factor_of(eigenvalue: complex) -> float | None:
+    """Q = |σ|/(2ν) of λ = iσ - ν: ``None`` where σ = 0 or ν = 0 (a real or an undamped mode);
+    negative for a growing mode."""
+    lam = complex(eigenvalue)
+    sigma, nu = lam.imag, -lam.real
+    return abs(sigma) / (2 * nu) if nu and sigma else None
+
+
+def slow_frame_offset(eigenvalue: complex, omega: float) -> float:
+    """x = |σ|/ω - 1 of λ = iσ - ν: the frequency of a diurnal mode in the slow frame, in units of
+    the sidereal rate ω (footnote librationinertial); its slow-frame period is
+    ``period_of(x * omega)``."""
+    return abs(complex(eigenvalue).imag) / omega - 1.0

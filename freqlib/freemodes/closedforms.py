@@ -28,11 +28,13 @@ import cmath
 from dataclasses import dataclass
 
 from freqlib.bodies import derived
-from freqlib.bodies.records import Body, require_body
+from freqlib.bodies.records import Body
+from freqlib.foundation.errors import ParameterError, check_type
 from freqlib.foundation.results import Result
+from freqlib.linear.model import LibrationModel
 from freqlib.rheology.base import require_rheology
 from freqlib.rheology.love import compliance, compliance_at_zero
-from freqlib.tides.coefficients import tidal_coefficients
+from freqlib.tides.derived import DerivedQuantities, require_derived
 
 
 @dataclass(frozen=True)
@@ -79,16 +81,31 @@ def classify_charpf_roots(y: complex, z: complex, f0: float) -> tuple[complex, c
     return first if v else second
 
 
-def closed_forms(body: Body, rheology=None, *, rigid: bool = False, core: bool = True) -> ClosedForms:
-    """The seed's closed forms for ``body`` (see module docstring)."""
-    require_body(body)
-    if rheology is not None:
-        require_rheology(rheology)
-    rh = body.rheology if rheology is None else rheology
+def closed_forms(
+    body: Body | LibrationModel,
+    rheology=None,
+    *,
+    rigid: bool | None = None,
+    core: bool | None = None,
+    derived_quantities: DerivedQuantities | None = None,
+) -> ClosedForms:
+    """The seed's closed forms (see module docstring) of a model or of a body.
+
+    ``closed_forms(model)``: the model's body, rheology (the exact one a rational approximation
+    stands for), rigid and core flags, and its derived quantities (computed once,
+    ``model.derived``); ``rheology``, ``rigid`` and ``core`` are then not given.
+    ``closed_forms(body, rheology=None, rigid=False, core=True)``: the same for a body (its own
+    rheology by default); ``derived_quantities``: the body's, if the caller has them.
+    """
+    body_, rh, rigid_, core_flag, dq = _closed_forms_inputs(body, rheology, rigid, core, derived_quantities)
+    return _closed_forms(body_, rh, rigid_, core_flag, dq)
+
+
+def _closed_forms(body: Body, rh, rigid: bool, core: bool, dq: DerivedQuantities) -> ClosedForms:
     w = body.omega
     has_core = core and body.core is not None
-    t = tidal_coefficients(body)
-    e = derived.ellipticities(body)
+    t = dq.tides
+    e = dq.ellipticities
     xi1, xi2, dxi = t.xi1, t.xi2, t.xi2 - t.xi1
     c0 = 0.0 if rigid else compliance_at_zero(body, rh)
     tau = 0.0 if rigid else rh.tau(derived.gravitational_modulus(body))
@@ -142,3 +159,21 @@ def closed_forms(body: Body, rheology=None, *, rigid: bool = False, core: bool =
         x_la = z
         lam_la = 1j * w * (1 + z)
     return ClosedForms(lam_lo, lam_w, lam_la, lam_dw, spin, x_la, x_dw, z, y, ratio_w, beta3, fll_ratio, ndfw_ratio)
+
+
+def _closed_forms_inputs(what, rheology, rigid, core, dq) -> tuple[Body, object, bool, bool, DerivedQuantities]:
+    """(body, rheology, rigid, core, derived quantities) of :func:`closed_forms`' arguments."""
+    if isinstance(what, LibrationModel):
+        given = [n for n, v in (("rheology", rheology), ("rigid", rigid), ("core", core)) if v is not None]
+        if given or dq is not None:
+            raise ParameterError(
+                f"closed_forms(model): {', '.join(given or ['derived_quantities'])} come from the model; "
+                "give a body to choose them (closed_forms(body, rheology, rigid=..., core=...))"
+            )
+        rh = what.exact_rheology if what.exact_rheology is not None else what.rheology
+        return what.body, rh, what.rigid, what.core, what.derived
+    check_type("body", what, Body, "a Body (freqlib.load_body) or a LibrationModel (freqlib.libration_model)")
+    if rheology is not None:
+        require_rheology(rheology)
+    rh = what.rheology if rheology is None else rheology
+    return what, rh, bool(rigid), True if core is None else bool(core), require_derived(what, dq)

@@ -21,14 +21,13 @@ from typing import Any, NotRequired, TypedDict
 
 import numpy as np
 
-from freqlib.foundation.constants import DAY, YEAR
 from freqlib.foundation.errors import check_choice
 from freqlib.foundation.results import Result
 from freqlib.foundation.threads import with_blas_threads
+from freqlib.foundation.units import damping_time_of, period_of, quality_factor_of, slow_frame_offset
 from freqlib.freemodes.classify import LABELS, classify_model, spectrum
 from freqlib.freemodes.closedforms import ClosedForms, closed_forms
 from freqlib.linear.model import LibrationModel, require_model
-from freqlib.tides.coefficients import precession_rate, tidal_coefficients
 
 ROTATIONAL = (
     "libration_in_longitude",
@@ -62,18 +61,18 @@ class Mode:
 
 def mode_quantities(lam: complex, omega: float, name: str, psidot: float | None, theta_g: float | None) -> dict:
     """The reported quantities of one mode (module docstring); lam in rad/s."""
-    sigma, nu = lam.imag, -lam.real
+    sigma = lam.imag
     d: dict[str, float | None] = {"lambda_re_per_s": lam.real, "lambda_im_per_s": lam.imag}
-    d["period_days"] = 2 * math.pi / abs(sigma) / DAY if sigma else None
-    d["period_years"] = 2 * math.pi / abs(sigma) / YEAR if sigma else None
-    d["damping_time_years"] = 1.0 / nu / YEAR if nu else None
-    d["q"] = abs(sigma) / (2 * nu) if nu and sigma else None
+    d["period_days"] = period_of(sigma, "day")
+    d["period_years"] = period_of(sigma, "yr")
+    d["damping_time_years"] = damping_time_of(-lam.real, "yr")
+    d["q"] = quality_factor_of(lam)
     if name in DIURNAL:
-        x = abs(sigma) / omega - 1.0
+        x = slow_frame_offset(lam, omega)
         d["x"] = x
-        d["slow_frame_period_years"] = 2 * math.pi / (omega * abs(x)) / YEAR if x else None
+        d["slow_frame_period_years"] = period_of(omega * x, "yr")
         f_in = 2 * (psidot or 0.0) * math.sin(0.5 * (theta_g or 0.0)) ** 2 - x * omega
-        d["inertial_period_years"] = 2 * math.pi / abs(f_in) / YEAR if f_in else None
+        d["inertial_period_years"] = period_of(f_in, "yr")
     return d
 
 
@@ -227,8 +226,8 @@ class Modes(Result):
     def to_dict(self) -> dict:
         """The JSON of ``freqlib eig`` (docs/cli.md)."""
         model, body = self.model, self.model.body
-        psidot = precession_rate(body)
-        theta = tidal_coefficients(body).theta_g
+        psidot = model.derived.precession_rate
+        theta = model.derived.tides.theta_g
         rows = []
         for m in self.rotational:
             d = {
@@ -270,9 +269,7 @@ class Modes(Result):
 
 
 def tidal_gamma(model: LibrationModel) -> float:
-    from freqlib.bodies.derived import ellipticities
-
-    return ellipticities(model.body).gamma
+    return model.derived.ellipticities.gamma
 
 
 @with_blas_threads(lambda model, **_: model.reduced.A.shape[0] if isinstance(model, LibrationModel) else 0)
@@ -287,8 +284,7 @@ def modes(model: LibrationModel, *, method: str = "fast") -> Modes:
     require_model(model)
     a = model.reduced.A
     lam, vecs, trivial, cond = spectrum(a, condition=True)
-    rh = model.exact_rheology if model.exact_rheology is not None else model.rheology
-    closed = closed_forms(model.body, rh, rigid=model.rigid, core=model.core)
+    closed = closed_forms(model)
     labels, warnings, how = classify_model(model, lam, trivial, closed=closed, method=method)
     x = model.reduced.recover[:, : a.shape[0]] @ vecs
     x /= np.linalg.norm(x, axis=0)

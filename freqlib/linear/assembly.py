@@ -231,10 +231,11 @@ STOKES_TO_SIX = np.column_stack(
 
 
 def assemble(
-    body: Body, rheology, *, rigid: bool = False, core: bool = True, compliance_scale: float = 1.0
+    body: Body, rheology, *, rigid: bool = False, core: bool = True, compliance_scale: float = 1.0, tides=None
 ) -> Descriptor:
-    """The named descriptor system of the linear model (time in units of 1/ω)."""
-    return descriptor(Physics(body, rheology, rigid=rigid, core=core, compliance_scale=compliance_scale))
+    """The named descriptor system of the linear model (time in units of 1/ω); ``tides``: the
+    body's tidal coefficients when the caller has them (as :class:`Physics`)."""
+    return descriptor(Physics(body, rheology, rigid=rigid, core=core, compliance_scale=compliance_scale, tides=tides))
 
 
 def descriptor(p: Physics) -> Descriptor:

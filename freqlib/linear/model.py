@@ -36,6 +36,7 @@ from freqlib.linear.assembly import (
 )
 from freqlib.linear.descriptor import Descriptor, StateSpaceData
 from freqlib.rheology.base import RheologyModel, require_rheology
+from freqlib.tides.derived import DerivedQuantities, derived_quantities
 
 
 def _input_scale(name: str, omega: float) -> float:
@@ -72,6 +73,9 @@ class LibrationModel:
     reduced : StateSpaceData, x' = A x + B u (nondimensional time), exact
     exact_rheology : the rheology asked for, when ``rheology`` is its rational approximation
     approximation_error : max relative compliance error of that approximation over its band
+    derived : DerivedQuantities, the body's ellipticities, tidal prefactors and coefficients,
+        Cassini state and ψ̇_g, computed once (:func:`freqlib.tides.derived.derived_quantities`);
+        the computations on the model read them from here
     """
 
     body: Body
@@ -83,6 +87,11 @@ class LibrationModel:
     reduced: StateSpaceData = field(repr=False)
     exact_rheology: RheologyModel | None = None
     approximation_error: float | None = None
+    derived: DerivedQuantities = field(default=None, repr=False, compare=False)  # type: ignore[assignment]
+
+    def __post_init__(self):
+        if self.derived is None:  # a model built by hand: derive once here
+            object.__setattr__(self, "derived", derived_quantities(self.body))
 
     @property
     def approximation(self) -> dict | None:
@@ -270,7 +279,8 @@ def libration_model(body: Body, rheology=None, *, rigid: bool = False, core: boo
     if rheology is not None:
         require_rheology(rheology)
     rh, exact, err = _model_rheology(body, rheology, rigid)
-    desc = assemble(body, rh, rigid=rigid, core=core)
+    dq = derived_quantities(body)
+    desc = assemble(body, rh, rigid=rigid, core=core, tides=dq.tides)
     return LibrationModel(
         body=body,
         rheology=rh,
@@ -281,6 +291,7 @@ def libration_model(body: Body, rheology=None, *, rigid: bool = False, core: boo
         reduced=desc.reduce(),
         exact_rheology=exact,
         approximation_error=err,
+        derived=dq,
     )
 
 

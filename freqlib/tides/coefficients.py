@@ -11,7 +11,14 @@ and Section offsetsec:
 * eq xi     ξ1 = c1 - c2 + 1, ξ2 = c1 + c2 + 1
 * eq peale  ψ̇_g φ̇_g sin θ_g = -(3/2)(G m_p / a³) sin χ_p (ᾱe X^{-3,0}_0 cos χ_p
             + (γ̄/4) X^{-3,2}_s (1 + cos χ_p)), solved by the rule written after it
-* eq dotpsi ψ̇_g / ω = -(Σ_β s_β) ᾱe cos θ_g  (no resonance)
+* eq dotpsi ψ̇_g / ω = -(Σ_β s_β) ᾱe cos θ_g  (no resonance; :func:`precession_rate`)
+* eq pealeanalogue  φ̇_g ψ̇_g sin θ_g = -ᾱe (sin 2θ_g / 2) ω² Σ_β s_β with φ̇_g = ω - ψ̇_g cos θ_g, its
+            root that vanishes with Σ s_β (:func:`pealeanalogue_precession_rate`; eq dotpsi is its
+            first order in ψ̇_g/ω -- docs/cassini.md gives the difference for each bundled body)
+
+The prefactors of a point mass in s:2 resonance, 3 G m_p / (2 a³), X^{-3,0}_0(e) and
+X^{-3,2}_s(e), common to eqs c1c3, c2, peale, calR, avJ, U1 and Boueeq, come from one function,
+:func:`tidal_prefactors`.
 
 Parameters: G m_p (m^3 s^-2), a (m), e, ω (rad/s), angles in rad.
 The Hansen coefficients come from :func:`freqlib.tides.hansen.hansen` (exact
@@ -58,6 +65,32 @@ class CassiniState(Result):
     phidot: float  #: φ̇_g = ω - ψ̇_g cos θ_g (rad/s)
 
 
+@dataclass(frozen=True)
+class TidalPrefactors:
+    """The three factors of every tidal formula of a point mass in s:2 resonance (module docstring)."""
+
+    strength: float  #: 3 G m_p / (2 a³) (s⁻²)
+    x0: float  #: X^{-3,0}_0(e)
+    xs: float  #: X^{-3,2}_s(e)
+
+
+@functools.lru_cache(maxsize=256)
+def tidal_prefactors(gm: float, a: float, e: float, s: int) -> TidalPrefactors:
+    """3 G m_p / (2 a³), X^{-3,0}_0(e) and X^{-3,2}_s(e) of a point mass (G m_p in m³ s⁻², a in m,
+    eccentricity e) in s:2 resonance.  A pure function of its four numbers, memoised (the
+    Newton iterations of eq Boueeq and the sweeps ask for the same orbit many times)."""
+    return TidalPrefactors(1.5 * (gm / a**3), float(hansen(-3, 0, 0, e)), float(hansen(-3, 2, s, e)))
+
+
+def resonant_prefactors(body: Body) -> TidalPrefactors | None:
+    """:func:`tidal_prefactors` of ``body``'s resonant point mass (``None`` without a resonance)."""
+    orbit = body.orbit
+    if orbit is None or orbit.resonance is None:
+        return None
+    pm = orbit.point_masses[0]
+    return tidal_prefactors(pm.gm, pm.semi_major_axis, pm.eccentricity, orbit.resonance)
+
+
 @functools.cache
 def resonance_eccentricity_bound(s: int) -> float:
     """The largest e such that X^{-3,2}_s(e') > 0 for every 0 < e' < e (0.0 if there is none).
@@ -85,14 +118,14 @@ def resonance_eccentricity_bound(s: int) -> float:
     return float(grid[-1])
 
 
-def check_resonant_eccentricity(body: Body) -> None:
+def check_resonant_eccentricity(body: Body, prefactors: TidalPrefactors | None = None) -> None:
     """Raise :class:`ParameterError` if ``body``'s resonant orbit has no libration centre
-    (see :func:`resonance_eccentricity_bound`)."""
+    (see :func:`resonance_eccentricity_bound`); ``prefactors``: the body's, if the caller has them."""
     orbit = body.orbit
     if orbit is None or orbit.resonance is None:
         return
     pm, s = orbit.point_masses[0], orbit.resonance
-    xs = float(hansen(-3, 2, s, pm.eccentricity))
+    xs = (prefactors or tidal_prefactors(pm.gm, pm.semi_major_axis, pm.eccentricity, s)).xs
     if xs > 0.0:
         return
     bound = resonance_eccentricity_bound(s)
@@ -106,12 +139,20 @@ def check_resonant_eccentricity(body: Body) -> None:
 
 
 def resonant_coefficients(
-    gm: float, a: float, e: float, omega: float, s: int, chi_p: float
+    gm: float,
+    a: float,
+    e: float,
+    omega: float,
+    s: int,
+    chi_p: float,
+    prefactors: TidalPrefactors | None = None,
 ) -> tuple[float, float, float]:
-    """(c1, c2, c3) for a point mass in s:2 spin-orbit resonance (eqs c1c3, c2, c3)."""
+    """(c1, c2, c3) for a point mass in s:2 spin-orbit resonance (eqs c1c3, c2, c3);
+    ``prefactors``: its :func:`tidal_prefactors`, if the caller has them."""
     k = gm / (omega**2 * a**3)
-    x0 = float(hansen(-3, 0, 0, e))
-    xs = float(hansen(-3, 2, s, e))
+    if prefactors is None:
+        prefactors = tidal_prefactors(gm, a, e, s)
+    x0, xs = prefactors.x0, prefactors.xs
     c1 = 1.5 * k * x0 * (1.0 - 1.5 * math.sin(chi_p) ** 2)
     c2 = 1.5 * k * xs * math.cos(0.5 * chi_p) ** 4
     return c1, c2, k * x0
@@ -144,7 +185,7 @@ def _peale_residual(
     omega: float,
     psidot: float,
     iota: float,
-    n2: float,
+    strength: float,
     alpha_e: float,
     gamma: float,
     x0: float,
@@ -152,7 +193,7 @@ def _peale_residual(
 ) -> np.ndarray:
     theta = chi + iota
     phidot = omega - psidot * np.cos(theta)
-    return psidot * phidot * np.sin(theta) + 1.5 * n2 * np.sin(chi) * (
+    return psidot * phidot * np.sin(theta) + strength * np.sin(chi) * (
         alpha_e * x0 * np.cos(chi) + 0.25 * gamma * xs * (1.0 + np.cos(chi))
     )
 
@@ -165,13 +206,14 @@ def _bracketed_root(f, lo: float, hi: float) -> float:
     return float(brentq(f, lo, hi, xtol=1e-300, rtol=4 * np.finfo(float).eps, maxiter=200))
 
 
-def solve_peale(body: Body) -> CassiniState:
+def solve_peale(body: Body, prefactors: TidalPrefactors | None = None) -> CassiniState:
     """Solve Peale's equation (eq peale) for a body in s:2 resonance.
 
     The rule written after eq peale: set θ_g = χ̃ + ι_p, find the roots χ̃ in
     (-π, π], keep the one of smallest |χ̃|; χ̃ > 0 is a Cassini state 1
     (χ_p = χ̃, θ_g = χ_p + ι_p), χ̃ < 0 a state 2 (χ_p = -χ̃, θ_g = χ_p - ι_p).
-    Requires ``orbit.precession_rate`` (ψ̇_g = Ω̇_p, the node rate).
+    Requires ``orbit.precession_rate`` (ψ̇_g = Ω̇_p, the node rate).  ``prefactors``: the
+    body's :func:`resonant_prefactors`, if the caller has them.
     """
     require_body(body)
     orbit = body.orbit
@@ -181,15 +223,16 @@ def solve_peale(body: Body) -> CassiniState:
         raise ParameterError(f"body {show(body.name)}: Peale's equation needs orbit.precession_rate (the node rate)")
     pm = orbit.point_masses[0]
     ell = ellipticities(body)
+    pf = prefactors or tidal_prefactors(pm.gm, pm.semi_major_axis, pm.eccentricity, orbit.resonance)
     kw = dict(
         omega=body.omega,
         psidot=orbit.precession_rate,
         iota=pm.inclination,
-        n2=pm.gm / pm.semi_major_axis**3,
+        strength=pf.strength,
         alpha_e=ell.alpha_e,
         gamma=ell.gamma,
-        x0=float(hansen(-3, 0, 0, pm.eccentricity)),
-        xs=float(hansen(-3, 2, orbit.resonance, pm.eccentricity)),
+        x0=pf.x0,
+        xs=pf.xs,
     )
     grid = np.linspace(-math.pi, math.pi, 20001)
     f = _peale_residual(grid, **kw)
@@ -218,15 +261,16 @@ def solve_peale(body: Body) -> CassiniState:
     )
 
 
-def guiding_obliquity(body: Body) -> float | None:
-    """θ_g: the table's obliquity, else Peale's solution (resonant body); None for a free body."""
+def guiding_obliquity(body: Body, cassini: CassiniState | None = None) -> float | None:
+    """θ_g: the table's obliquity, else Peale's solution (resonant body; ``cassini`` if the caller
+    has it); None for a free body."""
     orbit = body.orbit
     if orbit is None:
         return None
     if orbit.obliquity is not None:
         return orbit.obliquity
     if orbit.resonance is not None:
-        return solve_peale(body).theta_g
+        return (cassini or solve_peale(body)).theta_g
     raise ParameterError(f"body {show(body.name)}: a non-resonant orbit needs orbit.obliquity (θ_g)")
 
 
@@ -239,20 +283,29 @@ def orbit_obliquity(body: Body, theta_g: float) -> float:
     return theta_g - iota if orbit.cassini_state == 1 else theta_g + iota
 
 
-def tidal_coefficients(body: Body) -> TidalCoefficients:
-    """c1, c2, c3, ξ1, ξ2 of the body's guiding motion (Appendix hansen)."""
+def tidal_coefficients(
+    body: Body, *, prefactors: TidalPrefactors | None = None, cassini: CassiniState | None = None
+) -> TidalCoefficients:
+    """c1, c2, c3, ξ1, ξ2 of the body's guiding motion (Appendix hansen).
+
+    ``prefactors`` (:func:`resonant_prefactors`) and ``cassini`` (:func:`solve_peale`): the
+    body's, when the caller has them (:func:`freqlib.tides.derived.derived_quantities`)."""
     require_body(body)
     orbit = body.orbit
     if orbit is None:
         return TidalCoefficients(0.0, 0.0, 0.0, 1.0, 1.0, None, None)
-    check_resonant_eccentricity(body)
-    theta_g = guiding_obliquity(body)
+    if prefactors is None:
+        prefactors = resonant_prefactors(body)
+    check_resonant_eccentricity(body, prefactors)
+    if cassini is None and orbit.obliquity is None and orbit.resonance is not None:
+        cassini = solve_peale(body, prefactors)
+    theta_g = guiding_obliquity(body, cassini)
     assert theta_g is not None  # a body with an orbit has an obliquity (or guiding_obliquity raised)
     if orbit.resonance is not None:
         pm = orbit.point_masses[0]
         chi_p = orbit_obliquity(body, theta_g)
         c1, c2, c3 = resonant_coefficients(
-            pm.gm, pm.semi_major_axis, pm.eccentricity, body.omega, orbit.resonance, chi_p
+            pm.gm, pm.semi_major_axis, pm.eccentricity, body.omega, orbit.resonance, chi_p, prefactors
         )
     else:
         chi_p = None
@@ -260,8 +313,14 @@ def tidal_coefficients(body: Body) -> TidalCoefficients:
     return TidalCoefficients(c1, c2, c3, c1 - c2 + 1.0, c1 + c2 + 1.0, theta_g, chi_p)
 
 
-def precession_rate(body: Body) -> float | None:
-    """ψ̇_g (rad/s): the table's value, else eq dotpsi for a non-resonant body."""
+def precession_rate(body: Body, theta_g: float | None = None) -> float | None:
+    """ψ̇_g (rad/s): the table's value, else eq dotpsi for a non-resonant body (``theta_g``: the
+    body's θ_g if the caller has it).
+
+    This is the ψ̇_g of the modes' inertial periods (footnote inframe), the time domain and the
+    forced librations.  The offsets of a non-resonant body use the exact root of eq
+    pealeanalogue instead (:func:`pealeanalogue_precession_rate`; docs/cassini.md says why and
+    by how much they differ)."""
     require_body(body)
     orbit = body.orbit
     if orbit is None:
@@ -270,7 +329,27 @@ def precession_rate(body: Body) -> float | None:
         return orbit.precession_rate
     if orbit.resonance is not None:
         return None
-    theta_g = guiding_obliquity(body)
+    if theta_g is None:
+        theta_g = guiding_obliquity(body)
     assert theta_g is not None  # a body with an orbit
     s = sum(nonresonant_strength(pm, body.omega) for pm in orbit.point_masses)
     return -s * ellipticities(body).alpha_e * math.cos(theta_g) * body.omega
+
+
+def pealeanalogue_precession_rate(body: Body, theta_g: float) -> float:
+    """ψ̇_g (rad/s) of a non-resonant body: the root of eq pealeanalogue,
+    ψ̇ (ω - ψ̇ cos θ_g) = -ᾱe ω² cos θ_g Σ s_β, that vanishes with Σ s_β.
+
+    With K = ᾱe ω² cos θ_g Σ s_β, ψ̇ = -2K / (ω + sqrt(ω² + 4 K cos θ_g)) (the form without
+    cancellation); its first order in ψ̇/ω, -K/ω, is eq dotpsi (:func:`precession_rate`).  This is
+    the ψ̇_g for which P = φ̇ψ̇ sin θ of eq pealeanalogue holds exactly, as the forcing terms of
+    eqs ofeq2, tcore and ofeq4 require (Section subwithout)."""
+    require_body(body)
+    orbit = body.orbit
+    if orbit is None or orbit.resonance is not None:
+        raise ParameterError(f"body {show(body.name)}: eq pealeanalogue is for an orbit without spin-orbit resonance")
+    w = body.omega
+    ssum = sum(nonresonant_strength(pm, w) for pm in orbit.point_masses)
+    ct = math.cos(theta_g)
+    kk = ellipticities(body).alpha_e * w * w * ct * ssum
+    return -2.0 * kk / (w + math.sqrt(w * w + 4.0 * kk * ct))

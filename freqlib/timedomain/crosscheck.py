@@ -30,6 +30,7 @@ from freqlib.foundation.constants import ARCSEC, DAY, YEAR
 from freqlib.foundation.errors import ParameterError
 from freqlib.foundation.results import Result
 from freqlib.foundation.rotations import expm_so3, matvec
+from freqlib.foundation.units import damping_time_of, period_of
 from freqlib.freemodes.modes import modes
 from freqlib.linear.forced import forced_librations
 from freqlib.linear.model import libration_model
@@ -146,11 +147,11 @@ def free_mode_check(
         x = sigma / w - 1.0
         kind, mult = RUN_LENGTH[name]
         if kind == "period":
-            years = mult * 2 * math.pi / sigma / YEAR
+            years = mult * period_of(sigma, "yr")
         elif kind == "slow":
-            years = mult * 2 * math.pi / abs(x * w) / YEAR
+            years = mult * period_of(x * w, "yr")
         else:
-            years = mult / nu / YEAR
+            years = mult * (damping_time_of(nu, "yr") or math.inf)  # ν = 0: as long as allowed
         years = min(years, max_years)
         v = mode.vector
         names_d = model.descriptor.state_names
