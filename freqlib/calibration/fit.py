@@ -40,6 +40,7 @@ from freqlib.foundation.roots import central_jacobian
 from freqlib.foundation.units import period_of, quality_factor_of
 from freqlib.freemodes.closedforms import closed_forms
 from freqlib.freemodes.exact import mode_eigenvalue
+from freqlib.linear.model import LibrationModel
 from freqlib.rheology import Andrade, GeneralizedMaxwell, GeneralizedVoigt, KelvinVoigt
 from freqlib.rheology.base import RheologyModel
 from freqlib.rheology.love import kelvin_voigt_from_love, love_number
@@ -476,7 +477,7 @@ def _predictions(body: Body, rh, method: str) -> dict:
 
 
 def calibrate(
-    body: Body,
+    body: Body | LibrationModel,
     family: str,
     observables,
     fixed: dict | None = None,
@@ -495,7 +496,12 @@ def calibrate(
     Steps: validate (:func:`_validated`), refuse an underdetermined fit (:func:`_require_determined`),
     least squares from several starts in log parameters (:func:`multistart_least_squares`), covariance
     (:func:`_covariance`), the observable table and the predictions.
+
+    ``body``: a Body, or a :class:`~freqlib.linear.model.LibrationModel` whose body is calibrated
+    (the rheology is what the fit finds: the model's own is not used).
     """
+    if isinstance(body, LibrationModel):
+        body = body.body
     require_body(body)
     if isinstance(observables, (str, bytes)) or not hasattr(observables, "__iter__"):
         raise ParameterError(f"observables must be a list of Observed* records, got {type(observables).__name__}")

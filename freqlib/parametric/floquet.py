@@ -37,7 +37,14 @@ from freqlib.foundation.results import Result
 from freqlib.foundation.threads import blas_threads
 from freqlib.freemodes.classify import linear_sum_assignment
 from freqlib.linear.model import LibrationModel, require_model
-from freqlib.parametric.system import PeriodicSystem, Pump, invariant_blocks, is_trivial, periodic_system
+from freqlib.parametric.system import (
+    PeriodicSystem,
+    Pump,
+    invariant_blocks,
+    is_trivial,
+    periodic_system,
+    pump_of,
+)
 
 _GAUSS = (0.5 - math.sqrt(3.0) / 6.0, 0.5 + math.sqrt(3.0) / 6.0)
 _SQ = math.sqrt(3.0) / 12.0
@@ -326,9 +333,21 @@ def _continue(system, pump, steps, lam, labels, period, max_halvings=10):
 
 
 def floquet(
-    model: LibrationModel, pump: Pump, *, deformation_torque: bool = False, tol: float = TOL, modes=None
+    model: LibrationModel,
+    pump: Pump | str,
+    *,
+    chi: float | None = None,
+    eps: float | None = None,
+    deformation_torque: bool = False,
+    tol: float = TOL,
+    modes=None,
 ) -> FloquetResult:
     """Floquet multipliers and exponents of ``model`` under ``pump`` (module docstring).
+
+    ``pump``: a :class:`~freqlib.parametric.system.Pump`, ``"orbit"`` (the body's own orbit,
+    :func:`~freqlib.parametric.system.orbital_pump`) or a component name (``"c22"``, ...: one
+    harmonic of amplitude ``eps`` (units of ω²) at ``chi`` (rad/s), both then required), as
+    :func:`~freqlib.parametric.system.pump_of` reads it.
 
     Every invariant block of the pumped system (:func:`freqlib.parametric.system.invariant_blocks`) is
     integrated on its own; each exponent is labelled by the mode of the constant-coefficient model it
@@ -337,10 +356,7 @@ def floquet(
     from freqlib.freemodes.modes import modes as compute_modes
 
     require_model(model)
-    if not isinstance(pump, Pump):
-        raise ParameterError(
-            f"pump must be a Pump (freqlib.parametric.system.Pump), got {type(pump).__name__} {show(pump)}"
-        )
+    pump = pump_of(model, pump, chi=chi, eps=eps)
     if not (np.isfinite(tol) and tol > 0):
         raise ParameterError(f"tol must be > 0, got {show(tol)}")
     ms = modes if modes is not None else compute_modes(model)

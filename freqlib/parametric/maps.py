@@ -39,13 +39,14 @@ from freqlib.linear.model import LibrationModel, libration_model, require_model
 from freqlib.parametric.floquet import TOL, choose_steps, log_radius, propagate, pump_matrices
 from freqlib.parametric.system import (
     LONGITUDE_STATES,
-    PUMP_COMPONENTS,
     PeriodicSystem,
+    Pump,
     eps_limit,
     harmonic_pump,
     invariant_blocks,
     is_trivial,
     periodic_system,
+    pump_component,
     unit_pump_vector,
 )
 
@@ -227,7 +228,7 @@ def floquet_map(
     chi,
     eps,
     *,
-    pump: str = "c22",
+    pump: str | Pump = "c22",
     damping: tuple[str, object] | None = None,
     states: str | None = None,
     deformation_torque: bool = False,
@@ -245,8 +246,10 @@ def floquet_map(
         Pump frequencies χ (rad/s), > 0.
     eps : sequence of float, or float with ``damping``
         Pump amplitudes ε (units of ω², as c1, c2), 0 <= ε <= :func:`freqlib.parametric.system.eps_limit`.
-    pump : str
-        The pumped component: c20, c21, s21, c22, s22 (eq Stokes2) or dJ_11 ... dJ_23.
+    pump : str or Pump
+        The pumped component: c20, c21, s21, c22, s22 (eq Stokes2) or dJ_11 ... dJ_23, or a
+        one-harmonic :class:`~freqlib.parametric.system.Pump` (``harmonic_pump``) whose component
+        is taken (its χ and ε are the grid's).
     damping : (name, values), optional
         A damping map at the fixed ``eps``: name in ``DAMPING_PARAMETERS``, values > 0.
     states : None, "longitude" or "polar"
@@ -262,8 +265,7 @@ def floquet_map(
     """
     require_model(model)
     t_start = time.perf_counter()
-    if pump not in PUMP_COMPONENTS:
-        raise ParameterError(f"unknown pump component {show(pump)} (valid: {', '.join(PUMP_COMPONENTS)})")
+    pump = pump_component(pump)
     if states is not None and states not in STATE_SETS:
         raise ParameterError(f"states must be None, 'longitude' or 'polar', got {show(states)}")
     chi = _check_grid("chi", chi, positive=True)

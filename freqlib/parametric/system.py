@@ -263,6 +263,61 @@ def harmonic_pump(component: str, eps: float, chi: float) -> Pump:
     return Pump(chi, (1,), (eps * vec)[None, :].astype(complex), name=f"{component} pump")
 
 
+#: the name that :func:`pump_of` turns into the body's own orbit (:func:`orbital_pump`)
+ORBIT_PUMP = "orbit"
+
+
+def pump_of(model: LibrationModel, pump, *, chi: float | None = None, eps: float | None = None) -> Pump:
+    """The :class:`Pump` that ``pump`` names: a Pump as it is; ``"orbit"``, the model's body's own
+    orbit (:func:`orbital_pump`); a component (:data:`PUMP_COMPONENTS`), one harmonic of amplitude
+    ``eps`` at ``chi`` (:func:`harmonic_pump`: both required).  Anything else is a ParameterError."""
+    if isinstance(pump, Pump):
+        if chi is not None or eps is not None:
+            raise ParameterError("chi and eps are given with a pump name; a Pump carries its own")
+        return pump
+    names = (ORBIT_PUMP, *PUMP_COMPONENTS)
+    if not isinstance(pump, str) or pump not in names:
+        raise ParameterError(
+            f"pump must be a Pump (freqlib.parametric.system.Pump) or a pump name ({', '.join(names)}), "
+            f"got {type(pump).__name__} {show(pump)}"
+        )
+    if pump == ORBIT_PUMP:
+        if chi is not None or eps is not None:
+            raise ParameterError("the orbit pump has its own frequencies and amplitudes: give no chi or eps")
+        return orbital_pump(model.body)
+    if chi is None or eps is None:
+        raise ParameterError(
+            f"a {pump} pump needs chi (rad/s) and eps (units of ω²): harmonic_pump({pump!r}, eps, chi)"
+        )
+    return harmonic_pump(pump, eps, chi)
+
+
+def pump_component(pump) -> str:
+    """The component of a one-harmonic pump: ``pump`` itself if it is a component name, else the
+    component of the :class:`Pump` (of :func:`harmonic_pump`) whose one harmonic moves δJ_g along
+    it; a ParameterError for a pump of several harmonics or components."""
+    if isinstance(pump, str):
+        unit_pump_vector(pump)  # a ParameterError listing the components if it is none
+        return pump
+    if not isinstance(pump, Pump):
+        raise ParameterError(
+            f"pump must be a component name ({', '.join(PUMP_COMPONENTS)}) or a one-harmonic Pump, "
+            f"got {type(pump).__name__} {show(pump)}"
+        )
+    u = np.asarray(pump.amplitudes)
+    if tuple(pump.orders) != (1,) or u.shape[0] != 1:
+        raise ParameterError(
+            f"pump {show(pump.name)} has harmonics {tuple(pump.orders)}: a stability map needs one harmonic "
+            "(freqlib.parametric.system.harmonic_pump)"
+        )
+    for name in PUMP_COMPONENTS:
+        v = unit_pump_vector(name)
+        k = int(np.argmax(np.abs(v)))
+        if u[0, k] != 0 and np.array_equal(u[0], v * u[0, k] / v[k]):
+            return name
+    raise ParameterError(f"pump {show(pump.name)} moves no single component ({', '.join(PUMP_COMPONENTS)})")
+
+
 def orbital_pump(
     body, *, min_amplitude: float = 1e-6, frequency_tol: float = 1e-5, max_denominator: int = 2000
 ) -> Pump:

@@ -156,8 +156,43 @@ class LoveCurve(Result):
         }
 
 
-def love_curve(body: Body, rheology, sigma) -> LoveCurve:
-    """k(σ), Q(σ) and δ(σ) of ``body`` with ``rheology`` on the grid ``sigma`` (rad/s)."""
+def model_body_and_rheology(value) -> tuple[Body, object] | None:
+    """(body, rheology) of a :class:`~freqlib.linear.model.LibrationModel` -- its exact rheology,
+    :class:`~freqlib.rheology.Rigid` for a rigid-mantle model -- or ``None`` if ``value`` is not one.
+
+    Recognised by its attributes (``body``, ``rheology``, ``exact_rheology``, ``rigid``): this layer
+    lies below the linear model and does not import it (docs/architecture.md)."""
+    body = getattr(value, "body", None)
+    if not isinstance(body, Body) or not all(hasattr(value, a) for a in ("rheology", "exact_rheology", "rigid")):
+        return None
+    if value.rigid:
+        return body, Rigid()
+    return body, value.exact_rheology if value.exact_rheology is not None else value.rheology
+
+
+def love_curve(body, rheology=None, sigma=None) -> LoveCurve:
+    """k(σ), Q(σ) and δ(σ) on the grid ``sigma`` (rad/s) of a model or of a body.
+
+    ``love_curve(model, sigma)``: the model's body and rheology (the exact one a rational
+    approximation stands for; zero for a rigid mantle).  ``love_curve(body, rheology, sigma)``: the
+    body with ``rheology`` (``None``: the body's own).
+    """
+    parts = model_body_and_rheology(body)
+    if parts is not None:
+        if sigma is None:  # love_curve(model, sigma)
+            sigma, rheology = rheology, None
+        if rheology is not None:
+            raise ParameterError(
+                "love_curve(model, sigma): the rheology is the model's; give a body to choose one "
+                "(love_curve(body, rheology, sigma))"
+            )
+        body, rheology = parts
+    else:
+        require_body(body)
+        if rheology is None:
+            rheology = body.rheology
+    if sigma is None:
+        raise ParameterError("sigma (the frequencies, rad/s) is required")
     _arguments(body, rheology)
     sigma = check_frequencies("sigma", sigma)
     if sigma.ndim != 1 or np.any(sigma < 0):

@@ -25,6 +25,7 @@ from freqlib.foundation.constants import DAY, YEAR
 from freqlib.foundation.errors import ParameterError, check_positive, show
 from freqlib.foundation.results import Result
 from freqlib.rheology.base import require_rheology
+from freqlib.rheology.love import model_body_and_rheology
 from freqlib.timedomain.radau import Radau, SolverStats
 from freqlib.timedomain.scenario import Forcing, ephemeris_forcing, table_forcing
 from freqlib.timedomain.system import LibrationSystem
@@ -156,6 +157,21 @@ def default_output_step(body) -> float:
     return 2 * math.pi / body.omega / OUTPUT_STEPS_PER_ROTATION
 
 
+def _integrate_inputs(body, rheology, core: bool | None):
+    """(body, rheology, core) of :func:`integrate`'s first argument, a Body or a LibrationModel."""
+    parts = model_body_and_rheology(body)
+    if parts is None:
+        require_body(body)
+        if rheology is not None:
+            require_rheology(rheology)
+        return body, rheology, True if core is None else core
+    if rheology is not None:
+        raise ParameterError("integrate(model): the rheology is the model's; give a body to choose one")
+    if core is not None and core != body.core:
+        raise ParameterError(f"integrate(model): core = {core} contradicts the model's core = {body.core}")
+    return parts[0], parts[1], body.core
+
+
 def integrate(
     body,
     *,
@@ -168,7 +184,7 @@ def integrate(
     prestress: str = "equilibrium",
     start="guiding",
     output_step: float | None = None,
-    core: bool = True,
+    core: bool | None = None,
     stages: int = 5,
     energy: bool = False,
     max_output_bytes: int = MAX_OUTPUT_BYTES,
@@ -178,7 +194,9 @@ def integrate(
 
     Parameters
     ----------
-    body : Body
+    body : Body, or a :class:`~freqlib.linear.model.LibrationModel`: its body, its (exact)
+        rheology -- rigid for a rigid-mantle model -- and its core flag (then ``rheology`` is not
+        given and ``core`` is the model's or not given)
     years : float, > 0 (Julian years)
     rheology : rheology model (default the body's); tilt : core cavity tilt about e1 (rad)
     rtol, atol : tolerances (atol defaults to rtol; see the module docstring)
@@ -192,9 +210,7 @@ def integrate(
     energy : carry the dissipated work and the work of the tide (energy balance)
     progress : callback progress(n) receiving 100 units over the run
     """
-    require_body(body)
-    if rheology is not None:
-        require_rheology(rheology)
+    body, rheology, core = _integrate_inputs(body, rheology, core)
     years = check_positive("years", years)
     rtol = check_positive("rtol", rtol)
     if not rtol < 1e-2:
