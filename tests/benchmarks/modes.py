@@ -4,8 +4,12 @@ Every figure is measured in this run, beside today's path measured in the same r
 
 * ``single``: one Moon model, build + classified modes (``freqlib.modes(freqlib.libration_model(moon))``)
   against the original continuation (``method="continuation"``: one full assembly per step) and
-  against ``numpy.linalg.eig`` of its reduced matrix.  Targets: <= 5 ms, >= 50x the continuation,
-  <= 50x the eig.
+  against ``numpy.linalg.eig`` of its reduced matrix.  Targets: <= 5 ms, >= 50x today, <= 50x the
+  eig.  "Today" is the path as it was when the issue was filed: the tree of commit ``ORIGINAL``
+  (the parent of issue 12's first commit), ``git archive``-d into a temporary directory and timed
+  in a subprocess (its own tables, the environment's BLAS threads, as then), round by round
+  interleaved with the new path timed the same way in a second subprocess and in this process;
+  the labels and eigenvalues of both trees are compared.
 * ``batch``: 1e4 perturbed Moons (every interior value of the table -- moment, core fraction,
   flattening, eta_c, mu, eta -- times exp(N(0, 0.1))) through ``libration_models`` +
   ``modes_batch``, against the one-model fast path on a sub-sample.  Target: <= 1 ms per model.
@@ -21,10 +25,15 @@ Every figure is measured in this run, beside today's path measured in the same r
   busy; today's path = the same with FREQLIB_BLAS_THREADS=0 (thread control off).  Target: all
   within 20 % of each other and of the unloaded time.
 * ``startup``: tests/benchmarks/cli_startup.py (``freqlib eig moon`` <= 0.6 x ``import control``).
+* ``profile``: the issue's "profiled once": cProfile (CPU time, so that the other processes of a
+  shared machine do not count) of ``modes(libration_model(moon))``, the assembly
+  (``libration_model``), ``frequency_response`` (all pairs at 1e4 frequencies; one pair at 1e5)
+  and the Floquet propagation of ``freqlib parametric moon`` (``parametric_resonances``), the top
+  entries of each printed.
 
 The machine is shared: the load average is printed with each part.
 
-Run: python tests/benchmarks/modes.py [--part all|single|batch|labels|threads|parametric|startup]
+Run: python tests/benchmarks/modes.py [--part all|single|original|batch|labels|threads|parametric|startup|profile]
      [--bodies 10000] [--workers 2]
 """
 
@@ -33,10 +42,13 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import importlib.util
+import json
 import os
+import shutil
 import statistics
 import subprocess
 import sys
+import tempfile
 import time
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
@@ -75,6 +87,138 @@ def verdict(ok: bool) -> str:
 
 
 # ----------------------------------------------------------------------------------------- single
+#: the parent of issue 12's first commit (5f54310, "Fast mode classification"): the path as filed
+ORIGINAL = "aecb738"
+
+#: run in a subprocess on one tree: one Moon model per call; prints the labels once, then for each
+#: line ``n`` read from stdin the mean time (s) of n calls
+SERVER = r"""
+import json, sys, time
+t0 = time.perf_counter()
+import freqlib
+root = sys.argv[1]
+if root and not freqlib.__file__.startswith(root):
+    raise SystemExit(f"imported {freqlib.__file__}, not the tree {root}")
+moon = freqlib.load_body("moon")
+t1 = time.perf_counter()
+r = freqlib.modes(freqlib.libration_model(moon))
+t2 = time.perf_counter()
+rows = [[m.name, m.eigenvalue.real, m.eigenvalue.imag] for m in r.all]
+print(json.dumps({"file": freqlib.__file__, "import": t1 - t0, "first": t2 - t1, "modes": rows}), flush=True)
+for line in sys.stdin:
+    n = int(line)
+    t = time.perf_counter()
+    for _ in range(n):
+        freqlib.modes(freqlib.libration_model(moon))
+    print((time.perf_counter() - t) / n, flush=True)
+"""
+
+
+class Server:
+    """A subprocess timing ``modes(libration_model(moon))`` on the tree ``root`` (None: the installed freqlib)."""
+
+    def __init__(self, root: Path | None):
+        env = dict(os.environ)
+        if root is not None:
+            env["PYTHONPATH"] = str(root)
+        cwd = root if root is not None else Path(tempfile.gettempdir())
+        self.proc = subprocess.Popen(
+            [sys.executable, "-c", SERVER, str(root) if root is not None else ""],
+            stdin=subprocess.PIPE,
+            stdout=subprocess.PIPE,
+            text=True,
+            env=env,
+            cwd=cwd,
+        )
+        line = self.proc.stdout.readline()
+        if not line:
+            self.close()
+            raise RuntimeError(f"the timing subprocess on {root} did not start")
+        self.info = json.loads(line)
+
+    def time(self, number: int) -> float:
+        self.proc.stdin.write(f"{number}\n")
+        self.proc.stdin.flush()
+        return float(self.proc.stdout.readline())
+
+    def close(self):
+        if self.proc.stdin:
+            self.proc.stdin.close()
+        self.proc.wait(timeout=60)
+
+
+def original_tree(commit: str) -> Path | None:
+    """The tree of ``commit`` in a new temporary directory (its tables where its package finds them),
+    or None when this is not a git checkout holding that commit."""
+    repo = HERE.parent.parent
+    try:
+        subprocess.run(["git", "-C", str(repo), "cat-file", "-e", commit], check=True, capture_output=True)
+    except (OSError, subprocess.CalledProcessError):
+        return None
+    root = Path(tempfile.mkdtemp(prefix="freqlib-original-"))
+    archive = subprocess.run(["git", "-C", str(repo), "archive", commit], check=True, capture_output=True)
+    subprocess.run(["tar", "-x", "-C", str(root)], input=archive.stdout, check=True)
+    # freqlib.tables is found as package data; in a bare tree it is the repository's tables/
+    shutil.copytree(root / "tables", root / "freqlib" / "tables")
+    return root
+
+
+def same_modes(a: list, b: list, rtol: float = 1e-9) -> bool:
+    """Equal labels with eigenvalues equal to ``rtol`` of the largest (the two trees' rows, any order)."""
+    if len(a) != len(b):
+        return False
+    scale = max(abs(complex(r[1], r[2])) for r in a)
+    key = lambda r: (r[0], round(r[2] / scale, 6), round(r[1] / scale, 6))  # noqa: E731
+    return all(
+        x[0] == y[0] and abs(complex(x[1], x[2]) - complex(y[1], y[2])) <= rtol * scale
+        for x, y in zip(sorted(a, key=key), sorted(b, key=key))
+    )
+
+
+def part_original(args) -> bool:
+    """Today's path as filed (commit ORIGINAL) against the new path, both in subprocesses, interleaved."""
+    print(f"\n== one Moon model: the path as filed (commit {ORIGINAL}) against now ({load()})")
+    trees = {"original": original_tree(ORIGINAL)}
+    if trees["original"] is None:
+        print(f"commit {ORIGINAL} not available (not a git checkout of freqlib): part skipped")
+        return True
+    for commit in args.also or []:
+        trees[commit] = original_tree(commit)
+    number = {"original": 3}
+    servers = {}
+    try:
+        for k, root in trees.items():
+            servers[k] = Server(root)
+        servers["now"] = Server(None)
+        per = {k: [] for k in servers}
+        for _ in range(args.rounds):
+            for k, s in servers.items():
+                per[k].append(s.time(number.get(k, 100)))
+    finally:
+        for s in servers.values():
+            s.close()
+        for root in trees.values():
+            if root is not None:
+                shutil.rmtree(root, ignore_errors=True)
+    ratios = [o / n for o, n in zip(per["original"], per["now"])]
+    ratio = statistics.median(ratios)
+    info = {k: s.info for k, s in servers.items()}
+    for k in args.also or []:
+        r = [o / n for o, n in zip(per[k], per["now"])]
+        print(f"tree of {k} / now = {statistics.median(r):.2f} (median of per-round ratios)")
+    for k in servers:
+        print(
+            f"{k:8s}: {statistics.median(per[k]) * 1e3:8.3f} ms median, {min(per[k]) * 1e3:8.3f} ms fastest round "
+            f"({args.rounds} rounds); first call of the process {info[k]['first'] * 1e3:.0f} ms "
+            f"(import + load_body {info[k]['import'] * 1e3:.0f} ms)"
+        )
+    print(f"original / now = {ratio:.1f} (median of per-round ratios; range {min(ratios):.1f}-{max(ratios):.1f})")
+    same = same_modes(info["original"]["modes"], info["now"]["modes"])
+    print(f"labels and eigenvalues (1e-9) of the two trees equal: {same}")
+    print(f">= 50x today: {verdict(ratio >= 50)}")
+    return ratio >= 50 and same
+
+
 def interleaved(fns: dict, rounds: int) -> dict:
     """Median time of each ``(function, number)`` of ``fns``, measured round by round in turn (so
     that a change of the machine's load during the run affects all alike); also the per-round
@@ -114,16 +258,19 @@ def part_single(args) -> bool:
     print(f"libration_model (build)            : {med['build'] * 1e3:8.3f} ms")
     print(f"build + modes, fast ({how})       : {med['fast'] * 1e3:8.3f} ms")
     print(f"build + modes, homotopy            : {med['homotopy'] * 1e3:8.3f} ms")
-    print(f"build + modes, continuation (today): {med['today'] * 1e3:8.3f} ms")
+    print(f"build + modes, method=continuation : {med['today'] * 1e3:8.3f} ms")
     print(
         f"fastest rounds (least disturbed by the other processes): eig {low['eig'] * 1e3:.3f} ms, build "
-        f"{low['build'] * 1e3:.3f} ms, fast {low['fast'] * 1e3:.3f} ms, today {low['today'] * 1e3:.1f} ms; "
-        f"today / fast {low['today'] / low['fast']:.1f}, fast / eig {low['fast'] / low['eig']:.1f}"
+        f"{low['build'] * 1e3:.3f} ms, fast {low['fast'] * 1e3:.3f} ms, continuation {low['today'] * 1e3:.1f} ms; "
+        f"continuation / fast {low['today'] / low['fast']:.1f}, fast / eig {low['fast'] / low['eig']:.1f}"
     )
     print(f"fast <= 5 ms                       : {verdict(med['fast'] <= 5e-3)}")
-    print(f"today / fast = {r_today:7.1f}  (median of per-round ratios; target >= 50: {verdict(r_today >= 50)})")
+    print(
+        f"continuation / fast = {r_today:7.1f}  (median of per-round ratios; for information: the continuation "
+        "shares the faster assembly; the >= 50x target is against the path as filed, --part original)"
+    )
     print(f"fast / eig   = {r_eig:7.1f}  (median of per-round ratios; target <= 50: {verdict(r_eig <= 50)})")
-    return med["fast"] <= 5e-3 and r_today >= 50 and r_eig <= 50
+    return med["fast"] <= 5e-3 and r_eig <= 50
 
 
 # ----------------------------------------------------------------------------------------- batch
@@ -259,9 +406,19 @@ def part_threads(args) -> bool:
 
 # ----------------------------------------------------------------------------------------- parametric
 def _run(cmd, env) -> float:
+    return _run_cpu(cmd, env)[0]
+
+
+def _run_cpu(cmd, env) -> tuple[float, float]:
+    """(wall, CPU) seconds of one run of ``cmd``: CPU = user + system of it and its worker processes."""
+    import resource
+
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t = time.perf_counter()
     subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, env=env)
-    return time.perf_counter() - t
+    wall = time.perf_counter() - t
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return wall, (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
 
 
 def part_parametric(args) -> bool:
@@ -273,14 +430,15 @@ def part_parametric(args) -> bool:
     for label, extra in (("freqlib parametric moon", []), ("freqlib parametric moon --map (41 x 21)", ["--map"])):
         cmd = exe + ["parametric", "moon", "--quiet", "--format", "json"] + extra
         print(f"\n== {label} ({load()})")
-        times = {}
+        times, cpus = {}, {}
         for busy in (False, True):
             hog = subprocess.Popen([sys.executable, "-c", "while True: pass"]) if busy else None
             try:
                 for name, env in settings:
-                    times[(name, busy)] = _run(cmd, {**base, **env})
+                    times[(name, busy)], cpus[(name, busy)] = _run_cpu(cmd, {**base, **env})
                     print(
                         f"{name:24s} {'one core busy' if busy else 'no extra load':14s}: {times[(name, busy)]:7.1f} s"
+                        f"  (CPU {cpus[(name, busy)]:6.1f} s)"
                     )
             finally:
                 if hog is not None:
@@ -291,6 +449,17 @@ def part_parametric(args) -> bool:
         worst_loaded = max(times[(n, True)] for n, _ in settings) / ref
         print(f"max / min over the six runs     : {spread:.2f}  (target <= 1.2: {verdict(spread <= 1.2)})")
         print(f"loaded / unloaded (worst)       : {worst_loaded:.2f}  (target <= 1.2: {verdict(worst_loaded <= 1.2)})")
+        # docs/modes.md "BLAS threads": with k busy processes of this run (1, or 2 workers) and the
+        # busy loop on 2 cores, fair sharing gives this run min(k, 2 k / (k + 1)) cores
+        cores = threads.available_cores()
+        k = 1 if not extra else threads.worker_count(2)
+        share_idle, share_busy = min(k, cores), min(k, cores * k / (k + 1))
+        cpu_idle = statistics.median(cpus[(n, False)] for n, _ in settings)
+        print(
+            f"core-share bound: {k} process(es) of this run on {cores} cores; CPU {cpu_idle:.1f} s; at best "
+            f"{cpu_idle / share_idle:.1f} s idle, {cpu_idle / share_busy:.1f} s beside the busy loop "
+            f"(ratio {share_idle / share_busy:.2f}, before any other load of the machine)"
+        )
         if not extra or args.today_map:
             t_today = _run(cmd, {**base, threads.OVERRIDE: "0"})
             print(
@@ -298,6 +467,57 @@ def part_parametric(args) -> bool:
             )
         ok = ok and spread <= 1.2 and worst_loaded <= 1.2
     return ok
+
+
+# ----------------------------------------------------------------------------------------- profile
+def _profile(label: str, f, top: int) -> None:
+    import cProfile
+    import io
+    import pstats
+
+    f()
+    prof = cProfile.Profile(time.process_time)
+    wall, cpu = time.perf_counter(), time.process_time()
+    prof.enable()
+    f()
+    prof.disable()
+    wall, cpu = time.perf_counter() - wall, time.process_time() - cpu
+    out = io.StringIO()
+    stats = pstats.Stats(prof, stream=out)
+    stats.sort_stats("tottime").print_stats(top)
+    print(f"\n-- {label}: {cpu:.3f} s CPU ({wall:.3f} s wall) under the profiler; top {top} by own CPU time")
+    keep = False
+    for line in out.getvalue().splitlines():
+        keep = keep or line.strip().startswith("ncalls")
+        if keep and line.strip():
+            print(
+                "   " + line.replace(str(Path(freqlib.__file__).parent.parent) + "/", "").replace(sys.prefix, "<env>")
+            )
+
+
+def part_profile(args) -> bool:
+    from freqlib.linear.response import frequency_response
+    from freqlib.parametric.tongues import parametric_resonances
+
+    print(f"\n== profiles ({load()})")
+    moon = freqlib.load_body("moon")
+    model = libration_model(moon)
+    chi4, chi5 = np.geomspace(1e-9, 1e-4, 10_000), np.geomspace(1e-9, 1e-4, 100_000)
+    _profile("modes(libration_model(moon)) x 300", lambda: [modes(libration_model(moon)) for _ in range(300)], 12)
+    _profile("libration_model(moon) x 300 (the assembly)", lambda: [libration_model(moon) for _ in range(300)], 10)
+    _profile("frequency_response(moon), all pairs, 1e4 frequencies", lambda: frequency_response(model, chi4), 6)
+    _profile(
+        "frequency_response(moon), s22 -> alpha_m3, 1e5 frequencies",
+        lambda: frequency_response(model, chi5, inputs=["s22"], outputs=["alpha_m3"]),
+        6,
+    )
+    ms = modes(model)
+    _profile(
+        "parametric_resonances(moon) (freqlib parametric moon: the Floquet propagation)",
+        lambda: parametric_resonances(model, modes=ms),
+        10,
+    )
+    return True
 
 
 # ----------------------------------------------------------------------------------------- startup
@@ -311,11 +531,13 @@ def part_startup(args) -> bool:
 
 PARTS = {
     "single": part_single,
+    "original": part_original,
     "batch": part_batch,
     "threads": part_threads,
     "startup": part_startup,
     "parametric": part_parametric,
     "labels": part_labels,
+    "profile": part_profile,
 }
 
 
@@ -325,6 +547,8 @@ def main(argv=None) -> int:
     p.add_argument("--bodies", type=int, default=10000, help="random bodies of the label comparison")
     p.add_argument("--batch", type=int, default=10000, help="perturbed Moons of the batch")
     p.add_argument("--workers", type=int, default=2)
+    p.add_argument("--rounds", type=int, default=15, help="rounds of the original-against-now timing")
+    p.add_argument("--also", action="append", help="(part original) also time the tree of this commit, e.g. main")
     p.add_argument("--today-map", action="store_true", help="also time the map without thread control (slow)")
     a = p.parse_args(argv)
     parts = [x for x in (a.part or []) if x != "all"] or list(PARTS)
