@@ -37,8 +37,10 @@ from freqlib.foundation.errors import ConvergenceError, ParameterError
 from freqlib.foundation.parsing import half_unit_of_last_digit
 from freqlib.foundation.results import Result
 from freqlib.foundation.roots import central_jacobian
+from freqlib.foundation.units import period_of, quality_factor_of
 from freqlib.freemodes.closedforms import closed_forms
 from freqlib.freemodes.exact import mode_eigenvalue
+from freqlib.linear.model import LibrationModel
 from freqlib.rheology import Andrade, GeneralizedMaxwell, GeneralizedVoigt, KelvinVoigt
 from freqlib.rheology.base import RheologyModel
 from freqlib.rheology.love import kelvin_voigt_from_love, love_number
@@ -229,12 +231,12 @@ def predict(body: Body, rh, obs, method: str) -> list[tuple[str, float, float, f
                     (
                         f"{o.mode} period (s)",
                         o.period,
-                        2 * math.pi / abs(lam.imag),
+                        period_of(lam.imag),
                         o.sigma if o.sigma is not None else o.period,
                     )
                 )
-            else:
-                q = abs(lam.imag) / (-2 * lam.real) if lam.real < 0 else math.inf
+            else:  # a growing or undamped mode has no finite Q to fit
+                q = (quality_factor_of(lam) or 0.0) if lam.real < 0 else math.inf
                 out.append((f"{o.mode} Q", o.q, q, o.sigma if o.sigma is not None else o.q))
         else:
             tau = rh.tau(derived.gravitational_modulus(body))
@@ -462,8 +464,8 @@ def _predictions(body: Body, rh, method: str) -> dict:
     try:
         for mth in ("formula", "eigen"):
             lam = _mode(body, rh, "wobble", mth)
-            predicted[f"chandler_period_days_{mth}"] = 2 * math.pi / abs(lam.imag) / 86400
-            predicted[f"chandler_q_{mth}"] = abs(lam.imag) / (-2 * lam.real)
+            predicted[f"chandler_period_days_{mth}"] = period_of(lam.imag, "day")
+            predicted[f"chandler_q_{mth}"] = quality_factor_of(lam)
         predicted["chandler_period_days"] = predicted[f"chandler_period_days_{method}"]
         predicted["chandler_q"] = predicted[f"chandler_q_{method}"]
     except (ParameterError, ConvergenceError):
@@ -475,7 +477,7 @@ def _predictions(body: Body, rh, method: str) -> dict:
 
 
 def calibrate(
-    body: Body,
+    body: Body | LibrationModel,
     family: str,
     observables,
     fixed: dict | None = None,
@@ -494,7 +496,12 @@ def calibrate(
     Steps: validate (:func:`_validated`), refuse an underdetermined fit (:func:`_require_determined`),
     least squares from several starts in log parameters (:func:`multistart_least_squares`), covariance
     (:func:`_covariance`), the observable table and the predictions.
+
+    ``body``: a Body, or a :class:`~freqlib.linear.model.LibrationModel` whose body is calibrated
+    (the rheology is what the fit finds: the model's own is not used).
     """
+    if isinstance(body, LibrationModel):
+        body = body.body
     require_body(body)
     if isinstance(observables, (str, bytes)) or not hasattr(observables, "__iter__"):
         raise ParameterError(f"observables must be a list of Observed* records, got {type(observables).__name__}")
