@@ -57,7 +57,12 @@ LAST_THRESHOLD = 1e-12
 
 # ---------------------------------------------------------------- generic harmonic balance
 def weighted_closure(seeds: dict, shifts: dict, threshold: float) -> list[tuple[int, ...]]:
-    """The labels whose estimated size is at least ``threshold``, sorted.
+    """The labels whose estimated size is at least ``threshold``, sorted (:func:`closure_sizes`)."""
+    return sorted(closure_sizes(seeds, shifts, threshold))
+
+
+def closure_sizes(seeds: dict, shifts: dict, threshold: float) -> dict:
+    """The labels whose estimated size is at least ``threshold``, with their sizes.
 
     A seed k has the size ``seeds[k]`` (its forcing, relative to the largest, <= 1); a step by the
     pump harmonic l multiplies the size by ``shifts[l]`` / (2 max(shifts)), at most 1/2 (the pump
@@ -83,7 +88,7 @@ def weighted_closure(seeds: dict, shifts: dict, threshold: float) -> list[tuple[
             q = tuple(x + y for x, y in zip(k, lab))
             if q not in best and c + dc <= lim:
                 heapq.heappush(heap, (c + dc, q))
-    return sorted(best)
+    return {k: math.exp(-c) for k, c in best.items()}
 
 
 def hill_blocks(e, a, couplings: dict, labels, freqs):
@@ -328,10 +333,14 @@ class _OrbitProblem:
             return lab[0] * self.wd + 0.5 * lab[1] * self.n
         return 0.5 * lab[0] * self.n
 
-    def solve(self, labels, *, solver="gmres"):
+    def solve(self, labels, *, solver="gmres", rhs=None):
+        """The harmonics X_k (K, n) over ``labels`` and their frequencies f_k/ω.  ``rhs`` (a label ->
+        descriptor-row vector mapping) replaces the orbit's forcing B V_k/2: the response of the same
+        periodic system to another right-hand side (the second order, :mod:`freqlib.timedomain.secondorder`)."""
         d = self.model.descriptor
         freqs = np.array([self.freq(k) for k in labels])
-        bv = {k: (d.B @ v)[self.keep_r] for k, v in self.forcing.items()}
+        source = {k: d.B @ v for k, v in self.forcing.items()} if rhs is None else rhs
+        bv = {k: np.asarray(v)[self.keep_r] for k, v in source.items()}
         xr = harmonic_balance(self.e, self.a, self.pump, bv, labels, freqs, solver=solver)
         nx = d.A.shape[0]
         x = np.zeros((len(labels), nx), dtype=complex)
@@ -343,8 +352,8 @@ class _OrbitProblem:
                 if f == 0:
                     continue  # the mean core angle is undetermined (drift)
                 r = (d.A[self.trows] - 1j * f * d.E[self.trows])[:, self.keep_c] @ xr[i]
-                if k in self.forcing:
-                    r = r + d.B[self.trows] @ self.forcing[k]
+                if k in source:
+                    r = r + np.asarray(source[k])[self.trows]
                 x[i, self.triv] = np.linalg.solve(1j * f * et, r)
         return x, freqs
 

@@ -65,10 +65,19 @@ class Check(Result):
     periodic: float | None = None
     periodic_rel_err: float | None = None
     periodic_tolerance: float | None = None
+    #: the harmonic balance carried to second order in the nonlinear remainder
+    #: (:func:`freqlib.timedomain.secondorder.higher_order_response`), its error and tolerance
+    second_order: float | None = None
+    second_order_rel_err: float | None = None
+    second_order_tolerance: float | None = None
 
     @property
     def passed(self) -> bool | None:
-        pairs = [(self.rel_err, self.tolerance), (self.periodic_rel_err, self.periodic_tolerance)]
+        pairs = [
+            (self.rel_err, self.tolerance),
+            (self.periodic_rel_err, self.periodic_tolerance),
+            (self.second_order_rel_err, self.second_order_tolerance),
+        ]
         checks = [(e, t) for e, t in pairs if t is not None]
         return None if not checks else all(e is not None and e <= t for e, t in checks)
 
@@ -85,6 +94,9 @@ class Check(Result):
             "periodic": self.periodic,
             "periodic_rel_err": self.periodic_rel_err,
             "periodic_tolerance": self.periodic_tolerance,
+            "second_order": self.second_order,
+            "second_order_rel_err": self.second_order_rel_err,
+            "second_order_tolerance": self.second_order_tolerance,
         }
 
 
@@ -322,6 +334,7 @@ def orbital_forcing_check(
     output_days: float = 2.0,
     start: str = "linear",
     periods=None,
+    second_order: bool = True,
 ) -> list[Check]:
     """Cross-check 3 (module docstring): the main harmonics of α_m3, α_m1, α_m2, against the linear
     model (:func:`freqlib.forced_librations`) and the periodic system (:func:`freqlib.periodic_response`).
@@ -334,7 +347,11 @@ def orbital_forcing_check(
     free-mode frequency than 2/T (T the run) cannot be told from that free mode in the run: it is
     reported without a tolerance.  ``start``: the run starts on the linear forced solution
     (``"linear"``) or on the periodic one (``"periodic"``: the free modes are then excited only by
-    what both leave out).  The note gives the linear value corrected by :func:`mixing_correction`."""
+    what both leave out).  The note gives the linear value corrected by :func:`mixing_correction`.
+    ``second_order``: also the harmonic balance to second order in the nonlinear remainder
+    (:func:`freqlib.timedomain.secondorder.higher_order_response`), every reported term within
+    ``HARMONIC_TOL`` -- the near-resonant ones included: the 172-year run, which separates them from
+    the free modes, gives the 20-year amplitudes to 1e-3 (docs/periodic.md §3)."""
     from freqlib.linear.forced import orbital_forcing
     from freqlib.parametric.hill import periodic_response, periodic_state
     from freqlib.timedomain.run import forced_initial_state
@@ -354,6 +371,11 @@ def orbital_forcing_check(
         y0 = forced_initial_state(system, model)
     else:
         y0 = system.linear_state(model, periodic_state(model, spectrum))
+    second = None
+    if second_order:
+        from freqlib.timedomain.secondorder import higher_order_response
+
+        second = higher_order_response(body, rh, order=2, outputs=outs)
     samples = int(years * YEAR / (output_days * DAY)) + 1
     t, y, stats = _run(system, y0, years, samples, rtol)
     out = system.outputs(t, y)
@@ -397,6 +419,10 @@ def orbital_forcing_check(
             if not tm.linear:
                 note += "; a combination tone (not forced in the linear model)"
             checked = separable and main
+            so = so_err = None
+            if second is not None:
+                st = second.term(o, tm.period_days, rel=1e-6)
+                so, so_err = st.amplitude_arcsec, abs(td - st.value) / abs(st.value)
             rows.append(
                 Check(
                     f"{o} {tm.period_days:.4f} d",
@@ -409,6 +435,9 @@ def orbital_forcing_check(
                     periodic=tm.periodic_amplitude_arcsec,
                     periodic_rel_err=perr,
                     periodic_tolerance=HARMONIC_TOL if checked else None,
+                    second_order=so,
+                    second_order_rel_err=so_err,
+                    second_order_tolerance=HARMONIC_TOL if so is not None else None,
                 )
             )
     return rows

@@ -192,3 +192,27 @@ def test_periodic_response_of_mercury_and_enceladus(name, years, step, period, l
     (r,) = rows
     assert r.periodic_rel_err < 2e-3
     assert r.rel_err > lti_off
+
+
+def test_moon_second_order_column_over_20_years(orbital_rows):
+    """The harmonic balance to second order in the nonlinear remainder (freqlib.timedomain.secondorder)
+    against the same 20-year run: the issue's 2% on every reported term, the five near-resonant ones
+    included (the 172-year run separates them from the free modes and gives the 20-year amplitudes to
+    1e-3, docs/periodic.md §3).  Measured: 1095.42 d 2e-4, 27.21 d 5e-4 and 5e-4, 27.91 d 6e-3 and
+    7e-3 (the third order brings these to 3e-3, against the 172-year run to 1e-4: docs/periodic.md §4);
+    the periodic column is 7-21% off on them."""
+    rows = {r.name: r for r in orbital_rows}
+    for name in (
+        "alpha_m3 1095.4249 d",
+        "alpha_m1 27.2123 d",
+        "alpha_m2 27.2123 d",
+        "alpha_m3 27.5546 d",
+        "alpha_m1 2190.8499 d",
+        "alpha_m2 2190.8499 d",
+    ):
+        r = rows[name]
+        assert r.second_order_tolerance == HARMONIC_TOL
+        assert r.second_order_rel_err < HARMONIC_TOL, name
+    for name in ("alpha_m3 1095.4249 d", "alpha_m1 27.2123 d", "alpha_m2 27.2123 d"):
+        assert rows[name].second_order_rel_err < 0.1 * rows[name].periodic_rel_err
+    assert all(r.passed is not False for r in orbital_rows)
