@@ -6,7 +6,7 @@ import click
 
 from freqlib.cli.common import body_options, checked, format_option, load
 from freqlib.cli.output import emit
-from freqlib.foundation.errors import check_nonnegative, check_positive
+from freqlib.foundation.errors import ParameterError, check_nonnegative, check_positive
 
 HEADERS = ["period_days", "output", "amplitude_arcsec", "phase_deg"]
 
@@ -30,6 +30,14 @@ HEADERS = ["period_days", "output", "amplitude_arcsec", "phase_deg"]
     help="Also the periodic system's answer (Hill's method, [dJ_g, alpha_m] kept) beside the linear one.",
 )
 @click.option(
+    "--order",
+    type=int,
+    default=1,
+    show_default=True,
+    help="With --periodic: carry the harmonic balance to this order in the nonlinear remainder of the full "
+    "equations (2: the quadratic terms; docs/periodic.md section 4); alpha_m rows gain higher_order_* columns.",
+)
+@click.option(
     "--orbit",
     type=click.Choice(["keplerian", "de421"]),
     default="keplerian",
@@ -38,7 +46,7 @@ HEADERS = ["period_days", "output", "amplitude_arcsec", "phase_deg"]
     "'ephemeris' extra; docs/ephemeris.md).",
 )
 @format_option(default="table", choices=("table", "json", "csv"))
-def forced(body, rheology, sets, kmax, min_arcsec, no_core, rigid, periodic, orbit, fmt):
+def forced(body, rheology, sets, kmax, min_arcsec, no_core, rigid, periodic, order, orbit, fmt):
     """Librations forced by BODY's own orbit: one row per harmonic and output."""
     from freqlib.linear.forced import forced_librations, orbital_forcing
     from freqlib.linear.model import libration_model
@@ -51,6 +59,10 @@ def forced(body, rheology, sets, kmax, min_arcsec, no_core, rigid, periodic, orb
         raise click.BadParameter("only with --orbit keplerian", param_hint="--max-harmonic")
     if orbit != "keplerian" and periodic:
         raise click.BadParameter("only with --orbit keplerian (a common period)", param_hint="--periodic")
+    if order != 1 and not periodic:
+        raise click.BadParameter("only with --periodic", param_hint="--order")
+    if not 1 <= order <= 8:
+        raise click.BadParameter(f"must be in 1..8, got {order}", param_hint="--order")
     b, rh = load(body, rheology, sets)
     if orbit == "de421":
         from freqlib.linear.ephemeris import de421_forcing
@@ -59,7 +71,7 @@ def forced(body, rheology, sets, kmax, min_arcsec, no_core, rigid, periodic, orb
     else:
         spec = orbital_forcing(b, max_harmonic=kmax)
     if periodic:
-        return _forced_periodic(b, rh, spec, min_arcsec, no_core, rigid, fmt)
+        return _forced_periodic(b, rh, spec, min_arcsec, no_core, rigid, fmt, order)
     result = forced_librations(libration_model(b, rh, rigid=rigid, core=not no_core), spec).above(min_arcsec)
     d = {"orbit": orbit, **result.to_dict()}
     if orbit == "de421":
@@ -75,7 +87,7 @@ def forced(body, rheology, sets, kmax, min_arcsec, no_core, rigid, periodic, orb
     )
 
 
-def _forced_periodic(b, rh, spec, min_arcsec, no_core, rigid, fmt):
+def _forced_periodic(b, rh, spec, min_arcsec, no_core, rigid, fmt, order=1):
     """``freqlib forced --periodic``: the periodic response beside the LTI one (docs/cli.md)."""
     from freqlib.linear.model import libration_model
     from freqlib.parametric.hill import periodic_response
@@ -94,6 +106,23 @@ def _forced_periodic(b, rh, spec, min_arcsec, no_core, rigid, fmt):
         "difference_arcsec",
     ]
     rows = data["harmonics"]
+    if order > 1:
+        from freqlib.rheology import Rigid
+        from freqlib.timedomain.secondorder import higher_order_response
+
+        hi = higher_order_response(b, Rigid() if rigid else rh, order=order, core=not no_core, min_arcsec=0.0)
+        hd = hi.to_dict()
+        data["order"] = order
+        data["higher_order"] = {k: v for k, v in hd.items() if k != "harmonics"}
+        for row in rows:
+            try:
+                t = hi.term(row["output"], row["period_days"], rel=1e-9)
+            except ParameterError:  # not an alpha_m output, or a harmonic outside the closure
+                row["higher_order_amplitude_arcsec"] = row["higher_order_phase_deg"] = None
+                continue
+            row["higher_order_amplitude_arcsec"] = t.amplitude_arcsec
+            row["higher_order_phase_deg"] = t.to_dict()["phase_deg"]
+        headers += ["higher_order_amplitude_arcsec", "higher_order_phase_deg"]
     emit(
         fmt,
         data=data,

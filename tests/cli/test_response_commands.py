@@ -80,3 +80,19 @@ def test_forced_periodic_columns():
     assert t["periodic_amplitude_arcsec"] < 0.95 * t["amplitude_arcsec"]
     table = run("forced", "moon", "--periodic", "--min-arcsec", "1")
     assert table.exit_code == 0 and "periodic_amplitude_arcsec" in table.output
+
+
+@pytest.mark.slow  # one second-order solve of the Moon (~3 s CPU; the remainder sampled over 24 years)
+def test_forced_periodic_second_order():
+    """--periodic --order 2: the alpha_m rows gain the second-order column (docs/periodic.md §4); the
+    Moon's 1095 d term moves from the periodic system's 66.1" to 59.6" (the nonlinear run's 59.61",
+    tests/timedomain/test_crosscheck.py asserts 2%); --order without --periodic is refused (exit 2)."""
+    out = json.loads(
+        run("forced", "moon", "--periodic", "--order", "2", "--min-arcsec", "1", "--format", "json").output
+    )
+    assert out["order"] == 2
+    t = next(h for h in out["harmonics"] if h["output"] == "alpha_m3" and abs(h["period_days"] - 1095.42) < 0.01)
+    assert t["higher_order_amplitude_arcsec"] == pytest.approx(59.6, rel=5e-3)
+    assert t["periodic_amplitude_arcsec"] > 65.0
+    bad = run("forced", "moon", "--order", "2")
+    assert bad.exit_code == 2 and "--order" in bad.output
