@@ -82,7 +82,6 @@ def test_forced_periodic_columns():
     assert table.exit_code == 0 and "periodic_amplitude_arcsec" in table.output
 
 
-@pytest.mark.slow  # one second-order solve of the Moon (~3 s CPU; the remainder sampled over 24 years)
 def test_forced_periodic_second_order():
     """--periodic --order 2: the alpha_m rows gain the second-order column (docs/periodic.md §4); the
     Moon's 1095 d term moves from the periodic system's 66.1" to 59.6" (the nonlinear run's 59.61",
