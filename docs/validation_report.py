@@ -443,8 +443,8 @@ def render(table) -> str:
         "See `docs/seed-errata.md` for the rows the seed cannot be reproduced on.  The cross-checks",
         "between independent methods (time domain against the linear model, Floquet against Mathieu)",
         "are tabulated in `docs/timedomain.md` and `docs/parametric.md`; the last rows set the periodic",
-        "response (docs/periodic.md) beside the nonlinear integration instead of a seed number (measured",
-        "by the tests named, not recomputed by this script).",
+        "response (docs/periodic.md) and its second order (§4.1) beside the nonlinear integration instead",
+        "of a seed number (measured by the tests named, not recomputed by this script).",
         "",
         "| quantity | seed label | seed | freqlib | rel. diff | tolerance | test |",
         "|---|---|---|---|---|---|---|",
@@ -456,19 +456,38 @@ def render(table) -> str:
             f"| {what} | time domain (docs/periodic.md) | {td:.6g} | {per:.6g} | "
             f"{(per - td) / td:+.2%} | {tol} | {test} |"
         )
+    for what, td, per, tol, test in SECOND_ORDER_ROWS:
+        lines.append(
+            f"| {what}, second order | time domain (docs/periodic.md §4.1) | {td:.6g} | {per:.6g} | "
+            f"{(per - td) / td:+.2%} | {tol} | {test} |"
+        )
     return "\n".join(lines) + "\n"
 
+
+#: (quantity, nonlinear 20 yr started periodic, second order, tolerance, test): docs/periodic.md §4.1
+#: (freqlib.timedomain.secondorder.higher_order_response(order=2); the crosscheck asserts 2% against its
+#: own 20-year run started on the linear solution)
+SECOND_ORDER_ROWS = [
+    ("moon alpha_m3 27.5546 d (arcsec)", 15.3849, 15.3845, "2%", "test_crosscheck.py"),
+    ("moon alpha_m1 2190.85 d (arcsec)", 75.7754, 75.7761, "2%", "test_crosscheck.py"),
+    ("moon alpha_m2 2190.85 d (arcsec)", 125.0797, 125.0763, "2%", "test_crosscheck.py"),
+    ("moon alpha_m3 1095.42 d (arcsec)", 59.6092, 59.6305, "2% (issue)", "test_crosscheck.py"),
+    ("moon alpha_m1 27.2123 d (arcsec)", 4.32891, 4.3286, "2% (issue)", "test_crosscheck.py"),
+    ("moon alpha_m2 27.2123 d (arcsec)", 17.8503, 17.8509, "2% (issue)", "test_crosscheck.py"),
+    ("moon alpha_m1 27.9056 d (arcsec)", 1.36908, 1.3812, "2% (issue), reported", "docs/periodic.md §4.1"),
+    ("moon alpha_m2 27.9056 d (arcsec)", 1.25075, 1.2631, "2% (issue), reported", "docs/periodic.md §4.1"),
+]
 
 #: (quantity, nonlinear, periodic, tolerance, test): docs/periodic.md §3
 PERIODIC_ROWS = [
     ("moon alpha_m3 27.5546 d (arcsec)", 15.3849, 15.3920, "2%", "test_crosscheck.py"),
     ("moon alpha_m1 2190.85 d (arcsec)", 75.7754, 75.7812, "2%, < 0.05%", "test_crosscheck.py"),
     ("moon alpha_m2 2190.85 d (arcsec)", 125.0797, 125.0681, "2%, < 0.05%", "test_crosscheck.py"),
-    ("moon alpha_m3 1095.42 d (arcsec)", 59.6092, 66.0970, "reported (issue: 2%, not met)", "test_crosscheck.py"),
-    ("moon alpha_m1 27.2123 d (arcsec)", 4.32891, 5.50258, "reported (issue: 2%, not met)", "test_crosscheck.py"),
-    ("moon alpha_m2 27.2123 d (arcsec)", 17.8503, 16.6746, "reported (issue: 2%, not met)", "test_crosscheck.py"),
-    ("moon alpha_m1 27.9056 d (arcsec)", 1.36908, 1.16651, "reported (issue: 2%, not met)", "test_crosscheck.py"),
-    ("moon alpha_m2 27.9056 d (arcsec)", 1.25075, 1.04619, "reported (issue: 2%, not met)", "test_crosscheck.py"),
+    ("moon alpha_m3 1095.42 d (arcsec)", 59.6092, 66.0970, "reported (met at second order)", "test_crosscheck.py"),
+    ("moon alpha_m1 27.2123 d (arcsec)", 4.32891, 5.50258, "reported (met at second order)", "test_crosscheck.py"),
+    ("moon alpha_m2 27.2123 d (arcsec)", 17.8503, 16.6746, "reported (met at second order)", "test_crosscheck.py"),
+    ("moon alpha_m1 27.9056 d (arcsec)", 1.36908, 1.16651, "reported (met at second order)", "test_crosscheck.py"),
+    ("moon alpha_m2 27.9056 d (arcsec)", 1.25075, 1.04619, "reported (met at second order)", "test_crosscheck.py"),
 ]
 
 

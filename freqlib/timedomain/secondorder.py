@@ -10,19 +10,23 @@ deformation, the tide's own second order -- is, on the first-order solution x1(t
     r(t) = F(Φ(x1(t), t), t) - d/dt Φ(x1(t), t),
 
 F the nonlinear right-hand side of :mod:`freqlib.timedomain.equations` and Φ the exact map from the
-linear model's states to the nonlinear ones (eq apr1m, :meth:`LibrationSystem.state`).  r = O(x1²):
-the linear part of F along Φ is the periodic system itself.  Mapped back to the linear model's
-states by P⁻¹ (P = ∂Φ/∂x at the guiding motion; using it instead of ∂Φ/∂x at x1 changes r at third
-order), expanded in the harmonics of the orbit's two-frequency torus by least squares over a span
-that separates every label kept, and handed to the same Hill matrix, it gives the second order
+linear model's states to the nonlinear ones (eq apr1m, :meth:`LibrationSystem.state`).  r holds
+everything the periodic system leaves out: the quadratic (and higher) terms in x1, and the terms
+linear in x1 that its matrices A + u(t)·A1 lack -- measured (docs/periodic.md §4): the products of α
+with the guiding frame's precession ω_{s,g}(t) (1.1e-4 ω, turning at ω in K_g) and [δB, δJ_g].
+Mapped back to the linear model's states by P⁻¹ (P = ∂Φ/∂x at the guiding motion; using it instead of
+∂Φ/∂x at x1 changes r at third order), expanded in the harmonics of the orbit's two-frequency torus by
+least squares over a span that separates every label kept, and handed to the same Hill matrix, it
+gives the second step
 
     x2 = H⁻¹ P⁻¹ R[x1],        x = x1 + x2.
 
-Repeating the step (``order`` = 3, 4, ...: x_{j+1} = x_j + H⁻¹ P⁻¹ R[x_j]) is a Newton iteration with
-the periodic system as its (frozen) Jacobian: its fixed point, R[x] = 0, is the quasi-periodic
-steady state of the full nonlinear equations, each step raising the order of the neglected remainder
-by one.  The layer: the remainder is the nonlinear equations' (timedomain); the Hill solve is
-:mod:`freqlib.parametric.hill`'s.
+``order`` = 2 is that step (the remainder left is of third order in x1, or second order in what the
+periodic system's matrices lack); repeating it (``order`` = 3, 4, ...: x_{j+1} = x_j + H⁻¹ P⁻¹ R[x_j])
+is a Newton iteration with the periodic system as its (frozen) Jacobian, whose fixed point, R[x] = 0,
+is the quasi-periodic steady state of the full nonlinear equations (the remainder's rms falls to 0.39
+after one step and 5e-4 after two, on the Moon).  The layer: the remainder is the nonlinear
+equations' (timedomain); the Hill solve is :mod:`freqlib.parametric.hill`'s.
 """
 
 from __future__ import annotations
@@ -44,8 +48,8 @@ from freqlib.timedomain.system import LibrationSystem
 THRESHOLD = 1e-4
 #: the remainder's harmonics: every label of the first-order solution and every sum of two of its
 #: labels whose product is at least this fraction of the largest product (relative sizes of the Hill
-#: closure)
-PAIR_THRESHOLD = 1e-7
+#: closure; 1e-3 ... 1e-7 give the Moon's amplitudes to 1e-4 arcsec, docs/periodic.md §4.1)
+PAIR_THRESHOLD = 1e-4
 #: time step of the finite difference d/dτ Φ(x1(τ), τ) (units of 1/ω; fourth-order central stencil)
 DIFF_STEP = 1e-2
 #: samples per period of the fastest label, and the span in units of the closest label spacing
@@ -264,11 +268,14 @@ def higher_order_response(
     labels = sorted(pairs | {tuple(-a for a in k) for k in pairs})
     rem = _Remainder(system, model)
     p = rem.jacobian()
-    keep = [j for j in range(p.shape[1]) if np.any(p[:, j])]
+    # the core angles α_c do not enter Φ at first order (their columns vanish to rounding): P is square
+    # on the other states, and its inverse maps the remainder to their rows (the α_c rows get none)
+    norms = np.linalg.norm(p, axis=0)
+    keep = [j for j in range(p.shape[1]) if norms[j] > 1e-9 * norms.max()]
+    if len(keep) != p.shape[0]:
+        raise ParameterError("the linear model's states do not map one-to-one onto the nonlinear ones")
     pinv = np.zeros((p.shape[1], p.shape[0]))
-    pinv[keep] = (
-        np.linalg.solve(p[:, keep], np.eye(p.shape[0])) if len(keep) == p.shape[0] else np.linalg.pinv(p[:, keep])
-    )
+    pinv[keep] = np.linalg.inv(p[:, keep])
     x_lab, freqs = prob.solve(labels)
     half = [i for i, f in enumerate(freqs) if f > 0 or (f == 0 and labels[i] == tuple(0 for _ in labels[i]))]
     fpos = freqs[half]

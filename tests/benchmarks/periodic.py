@@ -10,6 +10,8 @@ Targets (issue 15):
    T (freqlib.timedomain.crosscheck), so T >= 2 x 2π / min |χ_h - σ_mode| over the harmonics above
    0.01" and the modes (the 1095.42 d term beside the 1058.5 d libration in longitude sets it).
    The run is timed in full; the harmonics are then fitted as in the crosscheck.
+   The harmonic balance carried to orders 2 and 3 in the nonlinear remainder
+   (freqlib.timedomain.secondorder) is timed beside it and its amplitudes printed in the same table.
 2. Floquet exponents per map cell: hill_floquet (all rotational modes, tol 1e-11 ω) against
    floquet (Magnus, tol 1e-10 ω) on a few cells of the Moon's (χ, ε) c22 map, time per cell and
    ratio printed, with the largest difference of the exponents (units of ω).
@@ -48,6 +50,21 @@ def main():
         f"{r.harmonics} harmonics, {r.unknowns} unknowns, error estimate {r.error_estimate:.1e}, "
         f"{len(r.terms)} terms ({len(angles)} of alpha_m)"
     )
+    from freqlib.timedomain.secondorder import higher_order_response
+
+    orders = {}
+    for order in (1, 2, 3):
+        t0 = time.perf_counter()
+        orders[order] = higher_order_response(moon, rh, order=order)
+        orders[order] = (orders[order], time.perf_counter() - t0)
+    h2 = orders[2][0]
+    print(
+        f'higher orders (alpha_m, harmonics >= 0.001", {h2.harmonics} labels, remainder sampled over '
+        f"{h2.span_days / 365.25:.1f} yr, {h2.samples} samples): order 1 {orders[1][1]:.2f} s, order 2 "
+        f"{orders[2][1]:.2f} s, order 3 {orders[3][1]:.2f} s; ratio order 2 / periodic_response "
+        f"{orders[2][1] / t_hill:.1f}x; remainder after order 2 {h2.residual:.2e}, after order 3 "
+        f"{orders[3][0].residual:.2e} of its first-order rms"
+    )
     ms = freqlib.modes(model)
     free = [m for m in ms.all if m.frequency > 0]
     gap = min(abs(m.frequency - t.frequency) for m in free for t in angles)
@@ -75,8 +92,11 @@ def main():
         fit = fit_harmonics(t, out[o], [x.frequency for x in basis], extra=[m.eigenvalue for m in free])
         shown = [(x, a) for x, a in zip(basis, fit) if x.periodic_amplitude_arcsec > 1.0]
         for x, a in shown:
+            o2 = orders[2][0].term(o, x.period_days, rel=1e-6).amplitude_arcsec
+            o3 = orders[3][0].term(o, x.period_days, rel=1e-6).amplitude_arcsec
             print(
                 f'  {o} {x.period_days:9.4f} d: periodic {x.periodic_amplitude_arcsec:9.4f}", '
+                f'order 2 {o2:9.4f}", order 3 {o3:9.4f}", '
                 f'time domain {abs(a) / 4.84813681109536e-06:9.4f}", linear {x.amplitude_arcsec:9.4f}"'
             )
     print(
