@@ -33,6 +33,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import TypedDict
 
 import numpy as np
 from scipy.linalg import cho_factor, cho_solve
@@ -58,6 +59,31 @@ SPAN_SEPARATIONS = 4.0
 MAX_ORDER = 8
 
 
+class OrderTermDict(TypedDict):
+    period_days: float
+    frequency_rad_per_s: float
+    label: list[int]
+    output: str
+    periodic_amplitude_arcsec: float
+    periodic_phase_deg: float
+    amplitude_arcsec: float
+    phase_deg: float
+
+
+class HigherOrderResponseDict(TypedDict):
+    body: str
+    rheology: str
+    order: int
+    method: str
+    harmonics_kept: int
+    span_days: float
+    samples: int
+    remainder_reduction: float
+    fit_error: float
+    step_changes_arcsec: list[float]
+    harmonics: list[OrderTermDict]
+
+
 @dataclass(frozen=True)
 class OrderTerm(Result):
     """One harmonic of one output at first order (the periodic system) and at the requested order."""
@@ -67,6 +93,8 @@ class OrderTerm(Result):
     output: str
     first: complex  #: Re(Y e^{iχt}) coefficient of the periodic system (rad)
     value: complex  #: the same at ``order`` (rad)
+
+    json_type = OrderTermDict  #: the TypedDict of ``to_dict()`` (its JSON Schema)
 
     @property
     def period_days(self) -> float:
@@ -107,6 +135,8 @@ class HigherOrderResponse(Result):
     residual: float  #: rms of the remainder after the last step, relative to its rms after the first order
     fit_error: float  #: rms misfit of the remainder's expansion, relative to its rms (the unexpanded part)
     steps: tuple[float, ...]  #: largest change of an α_m harmonic at each step (rad)
+
+    json_type = HigherOrderResponseDict  #: the TypedDict of ``to_dict()`` (its JSON Schema)
 
     def term(self, output: str, period_days: float, *, rel: float = 1e-3) -> OrderTerm:
         best = [t for t in self.terms if t.output == output and abs(t.period_days / period_days - 1) < rel]
