@@ -53,9 +53,18 @@ def _rows(r) -> list[list]:
     help="Draw the mean spin on the orbital plane (and the offsets along the sweep) into FILE.",
 )
 @dpi_option
+@click.option(
+    "--workers",
+    type=click.IntRange(1),
+    default=None,
+    help="Local Dask workers of --sweep (1: in this process) [default: in this process if short, else one per core].",
+)
+@click.option(
+    "--scheduler", default=None, metavar="ADDRESS", help="A Dask scheduler (tcp://host:port or a scheduler file)."
+)
 @quiet_option
 @format_option(choices=("table", "json"))
-def cassini(body, rheology, sets, rigid, no_core, param, start, stop, n, log, plot, quiet, fmt):
+def cassini(body, rheology, sets, rigid, no_core, param, start, stop, n, log, plot, workers, scheduler, quiet, fmt):
     """Cassini state of BODY and the inertial offsets of its mantle and core (Section offsetsec)."""
     from freqlib.cassini.offsets import cassini_offsets, offsets_sweep
     from freqlib.linear.model import libration_model
@@ -64,6 +73,8 @@ def cassini(body, rheology, sets, rigid, no_core, param, start, stop, n, log, pl
     if param is None:
         if start is not None or stop is not None:
             raise click.BadParameter("--from/--to need --sweep PARAM", param_hint="--sweep")
+        if workers is not None or scheduler is not None:
+            raise click.BadParameter("--workers/--scheduler run a sweep: add --sweep PARAM", param_hint="--sweep")
         b, rh = load(body, rheology, sets)
         r = cassini_offsets(libration_model(b, rh, rigid=rigid, core=core))
         if plot:
@@ -92,7 +103,8 @@ def cassini(body, rheology, sets, rigid, no_core, param, start, stop, n, log, pl
     make = body_maker(body, param, sets)
     rh = None if rheology is None else (lambda b: freqlib.resolve_rheology(b, rheology))
     with progress_bar(len(values), f"{body}: offsets along {param}", quiet=quiet) as progress:
-        res = offsets_sweep(make, values, param=param, rheology=rh, rigid=rigid, core=core, progress=progress)
+        res = offsets_sweep(make, values, param=param, rheology=rh, rigid=rigid, core=core, progress=progress,
+                            workers=workers, scheduler=scheduler)  # fmt: skip
     if plot:
         from freqlib.plotting.plots import cassini_plot
 

@@ -36,9 +36,18 @@ from freqlib.cli.progress import progress_bar, quiet_option
     help="Draw x_la and x_dw (numeric and closed form) against the parameter into FILE.",
 )
 @dpi_option
+@click.option(
+    "--workers",
+    type=click.IntRange(1),
+    default=None,
+    help="Local Dask worker processes (1: in this process) [default: in this process if short, else one per core].",
+)
+@click.option(
+    "--scheduler", default=None, metavar="ADDRESS", help="A Dask scheduler (tcp://host:port or a scheduler file)."
+)
 @quiet_option
 @format_option()
-def eig_sweep(body, rheology, sets, rigid, no_core, param, start, stop, n, log, plot, quiet, fmt):
+def eig_sweep(body, rheology, sets, rigid, no_core, param, start, stop, n, log, plot, workers, scheduler, quiet, fmt):
     """Free modes of BODY along a parameter sweep (labels carried continuously)."""
     from freqlib.freemodes.sweep import sweep_modes
 
@@ -48,8 +57,9 @@ def eig_sweep(body, rheology, sets, rigid, no_core, param, start, stop, n, log, 
     rh = None if rheology is None else (lambda b: freqlib.resolve_rheology(b, rheology))
     with progress_bar(len(values), f"{body}: sweeping {param}", quiet=quiet) as progress:
         r = sweep_modes(
-            make, values, param=param, rheology=rh, rigid=rigid, core=not no_core, log=log, progress=progress
-        )
+            make, values, param=param, rheology=rh, rigid=rigid, core=not no_core, log=log, progress=progress,
+            workers=workers, scheduler=scheduler,
+        )  # fmt: skip
     for w in r.warnings:
         click.echo(f"Warning: {w}", err=True)
     if plot:

@@ -86,7 +86,16 @@ def _table_rows(table, omega):
     show_default=True,
     help="Analyse the full model or one of its invariant blocks.",
 )
-@click.option("--workers", type=click.IntRange(1, 64), default=2, show_default=True, help="Processes for the map.")
+@click.option(
+    "--workers",
+    type=click.IntRange(1, 64),
+    default=None,
+    help="Local Dask worker processes of the map (1: in this process) [default: in this process if short, "
+    "else one per core].",
+)
+@click.option(
+    "--scheduler", default=None, metavar="ADDRESS", help="A Dask scheduler (tcp://host:port or a scheduler file)."
+)
 @click.option(
     "--max-seconds",
     type=float,
@@ -114,6 +123,7 @@ def parametric(
     eps_fixed,
     states,
     workers,
+    scheduler,
     max_seconds,
     plot,
     quiet,
@@ -156,6 +166,7 @@ def parametric(
                 damping=damp,
                 states=None if states == "full" else states,
                 workers=workers,
+                scheduler=scheduler,
                 max_seconds=max_seconds,
                 progress=progress,
             )

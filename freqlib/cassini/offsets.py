@@ -39,7 +39,7 @@ from freqlib.cassini.guiding import (
     center_and_amplitude,
     guiding_motion,
 )
-from freqlib.foundation.errors import ParameterError, show, type_name
+from freqlib.foundation.errors import FreqlibError, ParameterError, show, type_name
 from freqlib.foundation.results import Result
 from freqlib.foundation.rotations import rot1, rot3
 from freqlib.linear.model import LibrationModel, require_model
@@ -231,35 +231,77 @@ class OffsetsSweep(Result):
         }
 
 
+#: sweep values per engine task
+OFFSETS_CHUNK = 16
+
+
+def _offsets_chunk(task):
+    """Engine task: per body, (detuning signs, CassiniResult) or (None, the error it raised) -- the
+    errors are raised in the sweep's order by :func:`offsets_sweep`, as a loop here would."""
+    bodies, rheologies, rigid, core = task
+    out = []
+    for b, rh in zip(bodies, rheologies):
+        try:
+            g = guiding_motion(b)
+            signs = _undamped_detunings(b, g, rh, rigid, core)
+            out.append((signs, _cassini_offsets(b, rh, rigid=rigid, core=core, guiding=g)))
+        except FreqlibError as exc:
+            out.append((None, exc))
+    return out
+
+
 def offsets_sweep(
-    make_body, values, *, param: str = "parameter", rheology=None, rigid: bool = False, core: bool = True, progress=None
+    make_body,
+    values,
+    *,
+    param: str = "parameter",
+    rheology=None,
+    rigid: bool = False,
+    core: bool = True,
+    progress=None,
+    workers: int | None = None,
+    scheduler: str | None = None,
+    client=None,
 ) -> OffsetsSweep:
     """:func:`cassini_offsets` of ``make_body(v)`` for each of ``values``.
 
     A step across which the precession frequency crosses an undamped free mode (no
     dissipation: the offsets are infinite there) raises :class:`ParameterError`.
-    ``progress``: called with 1 after each value.
+    ``progress``: called with 1 after each value.  The values run in chunks of
+    :data:`OFFSETS_CHUNK` on the engine (:func:`freqlib.foundation.engine.run_items`: ``workers``,
+    ``scheduler``, ``client``; default: this process for a short sweep, else a local Dask
+    cluster); the result does not depend on where.
     """
+    from freqlib.foundation.engine import run_items
+
     if not callable(make_body):
         raise ParameterError(
             f"make_body must be a callable value -> Body, got {type_name(make_body)} {show(make_body)}"
         )
     values = [float(v) for v in values]
+    bodies = [make_body(v) for v in values]
+    rheologies = [rheology(b) if callable(rheology) else rheology for b in bodies]
+    chunks = [range(a, min(a + OFFSETS_CHUNK, len(values))) for a in range(0, len(values), OFFSETS_CHUNK)]
+    tasks = [(tuple(bodies[i] for i in c), tuple(rheologies[i] for i in c), rigid, core) for c in chunks]
+
+    def tick(n: int) -> None:
+        if progress is not None:
+            for _ in range(n):
+                progress(1)
+
+    done = run_items(_offsets_chunk, tasks, workers=workers, scheduler=scheduler, client=client, progress=tick,
+                     weights=[len(c) for c in chunks])  # fmt: skip
     out = []
     prev = None  # (value, detuning signs) of the previous point
-    for v in values:
-        b = make_body(v)
-        rh = rheology(b) if callable(rheology) else rheology
-        g = guiding_motion(b)
-        signs = _undamped_detunings(b, g, rh, rigid, core)
+    for v, (signs, r) in zip(values, (x for chunk in done for x in chunk)):
+        if isinstance(r, Exception):
+            raise r
         if prev is not None and prev[1] is not None and signs is not None and prev[1] != signs:
             raise ParameterError(
                 f"the sweep of {param} crosses a singular point between {prev[0]:.6g} and {v:.6g}: "
                 "the precession resonates with an undamped free mode (FLL or NDFW) there; "
                 "add dissipation (core friction or a viscous mantle) or change the range"
             )
-        out.append((v, _cassini_offsets(b, rh, rigid=rigid, core=core, guiding=g)))
+        out.append((v, r))
         prev = (v, signs)
-        if progress is not None:
-            progress(1)
     return OffsetsSweep(out[0][1].guiding.body, param, tuple(v for v, _ in out), tuple(r for _, r in out))

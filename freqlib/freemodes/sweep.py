@@ -7,6 +7,12 @@ and eigenproblem, :mod:`freqlib.freemodes.batch`) (with step halving where a mat
 ambiguous), so that a label never jumps along the sweep.  Beside each numeric
 eigenvalue it gives the seed's closed form at the same parameters.
 
+The stacked eigenproblems and the closed forms of the requested values run in chunks of
+:data:`SWEEP_CHUNK` values on the engine (:func:`freqlib.foundation.engine.run_items`: a local
+Dask cluster, ``scheduler=`` a cluster of one's own, or this process for a sweep estimated to take
+less than a few seconds); the label continuation, which goes from each value to the next, runs
+here.  Every value's numbers are the same wherever its chunk ran.
+
 :func:`body_with_f0` changes the significance of the core f∘ = I∘c/I∘m at
 fixed I∘ (the abscissa of the seed's Figure examples is I∘/I∘m = 1 + f∘).
 """
@@ -28,6 +34,9 @@ from freqlib.freemodes.classify import continue_labels, spectrum
 from freqlib.freemodes.closedforms import closed_forms
 from freqlib.freemodes.modes import DIURNAL, ROTATIONAL, modes
 from freqlib.linear.model import libration_model, libration_models
+
+#: requested values per engine task (one stacked assembly and eigenproblem each)
+SWEEP_CHUNK = 64
 
 
 #: Body-level sweep parameters: name -> (description, function(body, value) -> body)
@@ -130,6 +139,23 @@ def _representative(labels, lam, name):
     return max(pos or sel, key=lambda z: z.imag)
 
 
+def _sweep_chunk(task):
+    """Engine task: (eigenvalues (K, n) and trivial masks of the chunk's stacked eigenproblem, or
+    None when its models change structure; the closed forms of each body)."""
+    bodies, rheologies, rigid, core = task
+    try:
+        batch = libration_models(bodies, list(rheologies), rigid=rigid, core=core)
+    except ParameterError:  # the models change structure within the chunk: one by one in the continuation
+        spec = None
+    else:
+        spec = batch_spectrum(batch.A)
+    closed = []
+    for b, rh in zip(bodies, rheologies):
+        c = closed_forms(b, rh, rigid=rigid, core=core)
+        closed.append({n: getattr(c, n) for n in ROTATIONAL})
+    return spec, closed
+
+
 def sweep_modes(
     make_body: Callable[[float], Body],
     values,
@@ -140,6 +166,9 @@ def sweep_modes(
     core: bool = True,
     log: bool | None = None,
     progress: Callable[[int], None] | None = None,
+    workers: int | None = None,
+    scheduler: str | None = None,
+    client=None,
 ) -> SweepResult:
     """Free modes of ``make_body(v)`` for each ``v`` of ``values`` (see module docstring).
 
@@ -147,6 +176,8 @@ def sweep_modes(
     ``log``: interpolate refinement points geometrically (default: when all values are > 0 and span
     more than a decade).
     ``progress``: called with 1 each time one of ``values`` is done (refinement points are not counted).
+    ``workers``, ``scheduler``, ``client``: where the chunks run (:func:`freqlib.foundation.engine.run_items`;
+    default: this process for a short sweep, else a local Dask cluster); the result does not depend on it.
     """
     if not callable(make_body):
         raise ParameterError(
@@ -166,31 +197,37 @@ def sweep_modes(
     assert m0.spectrum_labels is not None  # set by modes()
     labels = m0.spectrum_labels[:free]
 
-    pending = set(values[1:])  # requested values not yet reported to ``progress``
-    if progress is not None:
-        progress(1)
+    # every requested value in stacked assemblies and eigenproblems, chunk by chunk on the engine;
+    # refinement points one by one here
+    from freqlib.foundation.engine import run_items
 
-    # every requested value in one stacked assembly and eigenproblem; refinement points one by one
     bodies = [make_body(v) for v in values]
+    rheologies = [rh_of(b) for b in bodies]
+    chunks = [range(a, min(a + SWEEP_CHUNK, len(values))) for a in range(0, len(values), SWEEP_CHUNK)]
+    tasks = [(tuple(bodies[i] for i in c), tuple(rheologies[i] for i in c), rigid, core) for c in chunks]
+
+    def tick(n: int) -> None:
+        if progress is not None:
+            for _ in range(n):
+                progress(1)
+
+    done = run_items(_sweep_chunk, tasks, workers=workers, scheduler=scheduler, client=client, progress=tick,
+                     weights=[len(c) for c in chunks])  # fmt: skip
     known = {}
-    try:
-        batch = libration_models(bodies, [rh_of(b) for b in bodies], rigid=rigid, core=core)
-    except ParameterError:  # the models change structure along the sweep: one by one
-        batch = None
-    if batch is not None:
-        lam_b, triv_b = batch_spectrum(batch.A)
-        known = {v: lam_b[k, :free] * b.omega for k, (v, b) in enumerate(zip(values, bodies)) if triv_b[k, free:].all()}
+    closed_of: list[dict] = []
+    for c, (spec, closed) in zip(chunks, done):
+        closed_of += closed
+        if spec is not None:
+            lam_b, triv_b = spec
+            for j, i in enumerate(c):
+                if triv_b[j, free:].all():
+                    known[values[i]] = lam_b[j, :free] * bodies[i].omega
 
     def evaluate(v):
         if v in known:
-            lam = known[v]
-        else:
-            b = make_body(v)
-            lam = spectrum(libration_model(b, rh_of(b), rigid=rigid, core=core).reduced.A)[0][:free] * b.omega
-        if progress is not None and v in pending:
-            pending.discard(v)
-            progress(1)
-        return lam
+            return known[v]
+        b = make_body(v)
+        return spectrum(libration_model(b, rh_of(b), rigid=rigid, core=core).reduced.A)[0][:free] * b.omega
 
     mid = (lambda a, b: float(np.sqrt(a * b))) if log else (lambda a, b: 0.5 * (a + b))
     results, amb = continue_labels(labels, lam_all[:free] * first.omega, evaluate, values, midpoint=mid)
@@ -217,11 +254,9 @@ def sweep_modes(
         )
     numeric = {n: np.array([_representative(lab, lam, n) for lab, lam in results]) for n in ROTATIONAL}
     columns: dict[str, list[complex]] = {n: [] for n in ROTATIONAL}
-    for v in values:
-        b = make_body(v)
-        c = closed_forms(b, rh_of(b), rigid=rigid, core=core)
+    for cf in closed_of:
         for n in ROTATIONAL:
-            lam = getattr(c, n)
+            lam = cf[n]
             columns[n].append(np.nan + 0j if lam is None else complex(lam.real, abs(lam.imag)))
     numeric = {n: v for n, v in numeric.items() if not np.all(np.isnan(v))}
     formula = {n: np.array(v) for n, v in columns.items() if n in numeric}

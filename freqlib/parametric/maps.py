@@ -20,8 +20,10 @@ and n steps, n doubled until the Richardson estimate is below ``tol`` in every c
 tongue the growing mode needs more steps than the corners show).
 Growth rates are accurate to ``tol`` (default 1e-10 ω): a cell with |growth| <= tol is neutral to
 that accuracy (the plot draws it as stable).
-Columns are distributed over ``workers`` processes; each column is computed the same way whatever
-the number of workers, so the map does not depend on it.
+The columns run on the engine (:func:`freqlib.foundation.engine.run_items`): a local Dask cluster of
+``workers`` processes, ``scheduler=`` a cluster of one's own, or this process (``workers=1``, or by
+default a map estimated to take less than a few seconds); each column is computed the same way
+wherever it runs, so the map does not depend on it.
 """
 
 from __future__ import annotations
@@ -232,9 +234,11 @@ def floquet_map(
     states: str | None = None,
     deformation_torque: bool = False,
     tol: float = TOL,
-    workers: int = 2,
+    workers: int | None = None,
     max_seconds: float | None = None,
     progress: Callable[[int], None] | None = None,
+    scheduler: str | None = None,
+    client=None,
 ) -> FloquetMap:
     """The largest Floquet growth rate (s^-1) over a grid (module docstring).
 
@@ -253,12 +257,17 @@ def floquet_map(
         Analyse only the blocks of those states (None: the full model).
     tol : float
         Accuracy of the growth rates, units of ω (calibrated at the grid corners).
-    workers : int
-        Processes over the χ columns (the result does not depend on it).
+    workers : int, optional
+        Local worker processes over the χ columns (1: in this process; default: in this process
+        if the map is estimated to take less than ``IN_PROCESS_SECONDS``, else one per core).
+        The result does not depend on it.
     max_seconds : float, optional
         Refuse (ParameterError) a grid whose estimated run time is longer.
     progress : callable, optional
         Called with 1 after each column.
+    scheduler, client : optional
+        A Dask scheduler's address (or scheduler file), or a ``distributed.Client``, to run the
+        columns on (:func:`freqlib.foundation.engine.connect`).
     """
     require_model(model)
     t_start = time.perf_counter()
@@ -268,7 +277,7 @@ def floquet_map(
         raise ParameterError(f"states must be None, 'longitude' or 'polar', got {show(states)}")
     chi = _check_grid("chi", chi, positive=True)
     check_positive("tol", tol)
-    if not (isinstance(workers, int) and workers >= 1):
+    if workers is not None and not (isinstance(workers, int) and not isinstance(workers, bool) and workers >= 1):
         raise ParameterError(f"workers must be an integer >= 1, got {show(workers)}")
     direction = unit_pump_vector(pump)
     w = model.omega
@@ -317,7 +326,18 @@ def floquet_map(
     k0 = int(np.argmin(steps.sum(axis=1)))
     first = _column((blocks, harmonic_pump(pump, 1.0, chi[k0]), scale, steps[k0], periods[k0], tol))
     per_step = (time.perf_counter() - t0) / (1.5 * np.sum(first[2]))
-    estimate = per_step * 1.5 * float(np.sum(steps)) / min(workers, chi.size)
+    from freqlib.foundation.engine import IN_PROCESS_SECONDS, default_workers, n_threads, run_items
+
+    one = per_step * 1.5 * float(np.sum(steps))  # in one process
+    if client is not None:
+        slots = n_threads(client)
+    elif scheduler is not None:
+        slots = 1  # not known before connecting: the estimate is for one worker
+    elif workers is None:
+        slots = 1 if one < IN_PROCESS_SECONDS else default_workers()
+    else:
+        slots = min(workers, default_workers())
+    estimate = one / min(slots, chi.size)
     if max_seconds is not None and estimate > max_seconds:
         raise ParameterError(
             f"the map would take about {estimate:.0f} s (> max_seconds = {max_seconds:g}): "
@@ -329,23 +349,11 @@ def floquet_map(
     if progress is not None:
         progress(1)
     rest = [k for k in range(chi.size) if k != k0]
-    if workers > 1 and len(rest) > 1:
-        from concurrent.futures import ProcessPoolExecutor
-
-        from freqlib.foundation.threads import worker_count, worker_initializer
-
-        # each worker's BLAS on one thread, no more workers than cores: no oversubscription
-        with ProcessPoolExecutor(max_workers=worker_count(workers), initializer=worker_initializer) as pool:
-            futures = {k: pool.submit(_column, tasks[k]) for k in rest}
-            for k in rest:
-                cols[k] = futures[k].result()
-                if progress is not None:
-                    progress(1)
-    else:
-        for k in rest:
-            cols[k] = _column(tasks[k])
-            if progress is not None:
-                progress(1)
+    # each worker's BLAS on one thread, no more local workers than cores: no oversubscription
+    done = run_items(_column, [tasks[k] for k in rest], workers=workers, scheduler=scheduler, client=client,
+                     estimate=one, progress=progress)  # fmt: skip
+    for k, c in zip(rest, done):
+        cols[k] = c
     rate = np.column_stack([c[0] for c in cols]) * w
     err = max(err, max(c[1] for c in cols))
     steps = np.array([c[2] for c in cols])

@@ -1,159 +1,32 @@
-"""Chunks of work on Dask: the one engine of freqlib's studies (and of anything else that maps a
-function over many independent items -- sweeps, maps, likelihood evaluations).
-
-    from freqlib.studies.engine import connect, map_chunks
-
-    with connect(scheduler=None, workers=2) as client:         # a LocalCluster, or an address
-        results = map_chunks(fn, items, client=client)           # in the order of items
-
-``fn`` is a module-level function (it is pickled by reference to the workers, which need
-freqlib installed); each call runs in a worker process with one BLAS thread
-(threadpoolctl), so small-matrix numerics never depend on BLAS threading and the cores are
-never oversubscribed.  :func:`stream` yields ``(index, result)`` as chunks finish, with at most
-``window`` chunks in flight, so that memory stays bounded; a worker that dies mid-chunk has its
-chunk recomputed by Dask on another worker.  ``connect(scheduler="tcp://host:8786")`` joins an
-existing cluster (``dask scheduler`` / ``dask worker``, or any Dask deployment); an address that
-does not answer is a one-line :class:`~freqlib.studies.spec.StudyError` within ``timeout``.
-"""
+"""The studies' engine: :mod:`freqlib.foundation.engine` (the one engine of every loop over many
+items), re-exported here with its errors raised as :class:`~freqlib.studies.spec.StudyError`."""
 
 from __future__ import annotations
 
-import contextlib
-import logging
-import os
-from collections.abc import Callable, Iterable, Iterator, Sequence
-from typing import Any
-
+from freqlib.foundation.engine import (
+    IN_PROCESS_SECONDS,
+    EngineError,
+    default_workers,
+    map_chunks,
+    n_threads,
+    run_items,
+    stream,
+)
+from freqlib.foundation.engine import connect as _connect
 from freqlib.studies.spec import StudyError
 
-
-def default_workers() -> int:
-    """Worker processes of a local cluster: one per core this process may use."""
-    try:
-        return max(1, len(os.sched_getaffinity(0)))
-    except AttributeError:  # not on Linux
-        return max(1, os.cpu_count() or 1)
-
-
-def _probe(address: str, timeout: float) -> None:
-    """Fail at once on a tcp:// address nobody listens at (distributed would retry until ``timeout``)."""
-    import socket
-    from urllib.parse import urlsplit
-
-    if not address.startswith("tcp://"):
-        return
-    u = urlsplit(address)
-    try:
-        host, port = u.hostname, u.port
-    except ValueError:
-        raise StudyError(f"--scheduler {address}: not an address tcp://HOST:PORT") from None
-    if host is None or port is None:
-        raise StudyError(f"--scheduler {address}: not an address tcp://HOST:PORT")
-    try:
-        socket.create_connection((host, port), timeout=timeout).close()
-    except OSError as exc:
-        raise StudyError(f"--scheduler {address}: no Dask scheduler answers ({exc})") from None
+__all__ = [
+    "IN_PROCESS_SECONDS",
+    "EngineError",
+    "connect",
+    "default_workers",
+    "map_chunks",
+    "n_threads",
+    "run_items",
+    "stream",
+]
 
 
-@contextlib.contextmanager
 def connect(scheduler: str | None = None, workers: int | None = None, *, timeout: float = 10.0):
-    """A ``distributed.Client``: on the scheduler at ``scheduler`` (an address such as
-    ``tcp://127.0.0.1:8786`` or a scheduler file ``*.json``), else on a local cluster of
-    ``workers`` processes (default :func:`default_workers`) with one thread each."""
-    from distributed import Client, LocalCluster
-
-    if scheduler is not None:
-        if workers is not None:
-            raise StudyError("--workers applies to a local cluster; with --scheduler the cluster has its own workers")
-        kw = {"scheduler_file": scheduler} if str(scheduler).endswith(".json") else {"address": scheduler}
-        _probe(str(scheduler), timeout)
-        try:
-            client = Client(**kw, timeout=timeout)
-        except (OSError, TimeoutError, ValueError) as exc:
-            raise StudyError(f"--scheduler {scheduler}: no Dask scheduler answers ({exc})") from None
-        try:
-            yield client
-        finally:
-            client.close()
-        return
-    n = default_workers() if workers is None else workers
-    if isinstance(n, bool) or not isinstance(n, int) or n < 1:
-        raise StudyError(f"--workers must be an integer >= 1, got {workers!r}")
-    saved = dict(os.environ)  # distributed's nanny writes its pre-spawn environment into ours
-    cluster = LocalCluster(
-        n_workers=n,
-        threads_per_worker=1,
-        processes=True,
-        dashboard_address=None,
-        silence_logs=logging.ERROR,
-    )
-    os.environ.clear()
-    os.environ.update(saved)
-    client = Client(cluster)
-    try:
-        yield client
-    finally:
-        client.close()
-        cluster.close()
-
-
-def n_threads(client) -> int:
-    """Threads (task slots) of the cluster behind ``client``."""
-    return max(1, sum(client.nthreads().values()))
-
-
-def _call(fn: Callable, item: Any):
-    from threadpoolctl import threadpool_limits
-
-    with threadpool_limits(1):
-        return fn(item)
-
-
-def stream(fn: Callable, items: Iterable[Any], *, client, window: int | None = None) -> Iterator[tuple[int, Any]]:
-    """``(index, fn(item))`` for every item, in the order they finish, at most ``window``
-    (default 2 per worker thread + 2) submitted at a time."""
-    from distributed import as_completed
-
-    window = window or 2 * n_threads(client) + 2
-    it = iter(enumerate(items))
-    index = {}
-    pending = as_completed()
-    for i, item in it:
-        fut = client.submit(_call, fn, item, pure=False)
-        index[fut.key] = i
-        pending.add(fut)
-        if len(index) >= window:
-            break
-    for fut in pending:
-        i = index.pop(fut.key)
-        result = fut.result()
-        fut.release()
-        nxt = next(it, None)
-        if nxt is not None:
-            new = client.submit(_call, fn, nxt[1], pure=False)
-            index[new.key] = nxt[0]
-            pending.add(new)
-        yield i, result
-
-
-def map_chunks(
-    fn: Callable,
-    items: Sequence[Any],
-    *,
-    client=None,
-    scheduler: str | None = None,
-    workers: int | None = None,
-    progress: Callable[[int], None] | None = None,
-    window: int | None = None,
-) -> list:
-    """``[fn(item) for item in items]`` evaluated on Dask (module docstring): on ``client``, or
-    on a cluster :func:`connect` opens for the call.  ``progress(1)`` after each item."""
-    if client is None:
-        with connect(scheduler, workers) as c:
-            return map_chunks(fn, items, client=c, progress=progress, window=window)
-    out: list = [None] * len(items)
-    for i, r in stream(fn, items, client=client, window=window):
-        out[i] = r
-        if progress is not None:
-            progress(1)
-    return out
+    """:func:`freqlib.foundation.engine.connect`, its bad input a :class:`StudyError`."""
+    return _connect(scheduler, workers, timeout=timeout, error=StudyError)
