@@ -29,6 +29,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import TypedDict
 
 import numpy as np
 
@@ -37,7 +38,14 @@ from freqlib.foundation.results import Result
 from freqlib.foundation.threads import blas_threads
 from freqlib.freemodes.classify import linear_sum_assignment
 from freqlib.linear.model import LibrationModel, require_model
-from freqlib.parametric.system import PeriodicSystem, Pump, invariant_blocks, is_trivial, periodic_system
+from freqlib.parametric.system import (
+    PeriodicSystem,
+    Pump,
+    invariant_blocks,
+    is_trivial,
+    periodic_system,
+    pump_of,
+)
 
 _GAUSS = (0.5 - math.sqrt(3.0) / 6.0, 0.5 + math.sqrt(3.0) / 6.0)
 _SQ = math.sqrt(3.0) / 12.0
@@ -204,9 +212,30 @@ def choose_steps(
         prev = cur
 
 
+class FloquetExponentDict(TypedDict):
+    name: str
+    model_eigenvalue: complex
+    exponent: complex | None
+    multiplier: complex
+
+
+class FloquetResultDict(TypedDict):
+    body: str
+    pump: str
+    chi_rad_per_s: float
+    period_s: float
+    steps: int
+    error_estimate_per_s: float
+    growth_rate_per_s: float
+    exponents: list[FloquetExponentDict]
+    warnings: list[str]
+
+
 @dataclass(frozen=True)
 class FloquetExponent(Result):
     """One Floquet exponent, continued from an eigenvalue of the constant-coefficient model."""
+
+    json_type = FloquetExponentDict  #: the TypedDict of ``to_dict()`` (its JSON Schema)
 
     name: str  #: label of the mode it continues from (freqlib.freemodes.modes)
     model_eigenvalue: complex  #: λ of the constant-coefficient model (rad/s)
@@ -222,6 +251,8 @@ class FloquetExponent(Result):
 @dataclass(frozen=True, eq=False)
 class FloquetResult(Result):
     """Floquet multipliers and exponents of a model under a pump (see :func:`floquet`)."""
+
+    json_type = FloquetResultDict  #: the TypedDict of ``to_dict()`` (its JSON Schema)
 
     body: str
     pump: Pump
@@ -326,9 +357,21 @@ def _continue(system, pump, steps, lam, labels, period, max_halvings=10):
 
 
 def floquet(
-    model: LibrationModel, pump: Pump, *, deformation_torque: bool = False, tol: float = TOL, modes=None
+    model: LibrationModel,
+    pump: Pump | str,
+    *,
+    chi: float | None = None,
+    eps: float | None = None,
+    deformation_torque: bool = False,
+    tol: float = TOL,
+    modes=None,
 ) -> FloquetResult:
     """Floquet multipliers and exponents of ``model`` under ``pump`` (module docstring).
+
+    ``pump``: a :class:`~freqlib.parametric.system.Pump`, ``"orbit"`` (the body's own orbit,
+    :func:`~freqlib.parametric.system.orbital_pump`) or a component name (``"c22"``, ...: one
+    harmonic of amplitude ``eps`` (units of ω²) at ``chi`` (rad/s), both then required), as
+    :func:`~freqlib.parametric.system.pump_of` reads it.
 
     Every invariant block of the pumped system (:func:`freqlib.parametric.system.invariant_blocks`) is
     integrated on its own; each exponent is labelled by the mode of the constant-coefficient model it
@@ -337,10 +380,7 @@ def floquet(
     from freqlib.freemodes.modes import modes as compute_modes
 
     require_model(model)
-    if not isinstance(pump, Pump):
-        raise ParameterError(
-            f"pump must be a Pump (freqlib.parametric.system.Pump), got {type(pump).__name__} {show(pump)}"
-        )
+    pump = pump_of(model, pump, chi=chi, eps=eps)
     if not (np.isfinite(tol) and tol > 0):
         raise ParameterError(f"tol must be > 0, got {show(tol)}")
     ms = modes if modes is not None else compute_modes(model)

@@ -32,6 +32,7 @@ import math
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field, replace
+from typing import NotRequired, TypedDict
 
 import numpy as np
 
@@ -41,13 +42,14 @@ from freqlib.linear.model import LibrationModel, libration_model, require_model
 from freqlib.parametric.floquet import TOL, choose_steps, log_radius, propagate, pump_matrices
 from freqlib.parametric.system import (
     LONGITUDE_STATES,
-    PUMP_COMPONENTS,
     PeriodicSystem,
+    Pump,
     eps_limit,
     harmonic_pump,
     invariant_blocks,
     is_trivial,
     periodic_system,
+    pump_component,
     unit_pump_vector,
 )
 
@@ -58,6 +60,33 @@ DAMPING_PARAMETERS = {
 STATE_SETS = ("longitude", "polar")
 #: steps per period beyond which a column is accepted with its error estimate (reported)
 MAX_STEPS = 1 << 16
+
+
+class TongueRootDict(TypedDict):
+    name: str
+    j: int
+    sigma_rad_per_s: float
+    chi_rad_per_s: float
+
+
+class FloquetMapDict(TypedDict):
+    """``to_dict()`` of a :class:`FloquetMap`: the grid's rows are keyed by ``y_name``, "eps" or
+    one of :data:`DAMPING_PARAMETERS` (exactly one of the three keys is present)."""
+
+    body: str
+    pump: str
+    states: str
+    omega_rad_per_s: float
+    chi_over_omega: list[float]
+    eps: NotRequired[list[float]]
+    eta_c_over_omega: NotRequired[list[float]]
+    eta_over_omega: NotRequired[list[float]]
+    eps_fixed: float | None
+    growth_rate: list[list[float]]
+    tongues: list[TongueRootDict]
+    step_error_per_s: float
+    tol_over_omega: float
+    seconds: float
 
 
 @dataclass(frozen=True, eq=False)
@@ -93,6 +122,8 @@ class FloquetMap(Result):
     def tongue_roots(self) -> list[tuple[str, int, float]]:
         """(mode, j, χ/ω) of the tongue roots χ = 2σ0/j in the map's range."""
         return [(t["name"], t["j"], t["chi_rad_per_s"] / self.omega) for t in self.tongues]
+
+    json_type = FloquetMapDict  #: the TypedDict of ``to_dict()`` (its JSON Schema)
 
     def to_dict(self) -> dict:
         return {
@@ -229,7 +260,7 @@ def floquet_map(
     chi,
     eps,
     *,
-    pump: str = "c22",
+    pump: str | Pump = "c22",
     damping: tuple[str, object] | None = None,
     states: str | None = None,
     deformation_torque: bool = False,
@@ -249,8 +280,10 @@ def floquet_map(
         Pump frequencies χ (rad/s), > 0.
     eps : sequence of float, or float with ``damping``
         Pump amplitudes ε (units of ω², as c1, c2), 0 <= ε <= :func:`freqlib.parametric.system.eps_limit`.
-    pump : str
-        The pumped component: c20, c21, s21, c22, s22 (eq Stokes2) or dJ_11 ... dJ_23.
+    pump : str or Pump
+        The pumped component: c20, c21, s21, c22, s22 (eq Stokes2) or dJ_11 ... dJ_23, or a
+        one-harmonic :class:`~freqlib.parametric.system.Pump` (``harmonic_pump``) whose component
+        is taken (its χ and ε are the grid's).
     damping : (name, values), optional
         A damping map at the fixed ``eps``: name in ``DAMPING_PARAMETERS``, values > 0.
     states : None, "longitude" or "polar"
@@ -271,8 +304,7 @@ def floquet_map(
     """
     require_model(model)
     t_start = time.perf_counter()
-    if pump not in PUMP_COMPONENTS:
-        raise ParameterError(f"unknown pump component {show(pump)} (valid: {', '.join(PUMP_COMPONENTS)})")
+    pump = pump_component(pump)
     if states is not None and states not in STATE_SETS:
         raise ParameterError(f"states must be None, 'longitude' or 'polar', got {show(states)}")
     chi = _check_grid("chi", chi, positive=True)

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import NotRequired, TypedDict
 
 import numpy as np
 
@@ -25,6 +26,7 @@ from freqlib.foundation.constants import DAY, YEAR
 from freqlib.foundation.errors import ParameterError, check_positive, show
 from freqlib.foundation.results import Result
 from freqlib.rheology.base import require_rheology
+from freqlib.rheology.love import model_body_and_rheology
 from freqlib.timedomain.radau import Radau, SolverStats
 from freqlib.timedomain.scenario import Forcing, ephemeris_forcing, table_forcing
 from freqlib.timedomain.system import LibrationSystem
@@ -34,9 +36,62 @@ MAX_OUTPUT_BYTES = 2 * 1024**3
 STARTS = ("guiding", "forced")
 
 
+class SystemDict(TypedDict):
+    """``LibrationSystem.to_dict()`` (freqlib.timedomain.system)."""
+
+    body: str
+    rheology: str | None
+    rheology_approximated_from: str | None
+    core: bool
+    tilt_deg: float | None
+    prestress: str
+    forcing: str
+    point_masses: list[str]
+    exact_kepler: bool
+    omega_rad_per_s: float
+    guiding_omega_rad_per_s: float
+    states: list[str]
+
+
+class SolverStatsDict(TypedDict):
+    """``SolverStats.to_dict()`` (freqlib.timedomain.radau)."""
+
+    method: str
+    stages: int
+    order: int
+    steps: int
+    rejected: int
+    newton_failures: int
+    newton_iterations: int
+    rhs_calls: int
+    rhs_states: int
+    jacobians: int
+    factorizations: int
+    h_min: float
+    h_max: float
+    wall_time_s: float
+    rtol: float
+    atol: float
+
+
+class TimeDomainRunDict(TypedDict):
+    system: SystemDict
+    solver: SolverStatsDict
+    samples: int
+    years: float
+    columns: list[str]
+    angular_momentum_rel_drift: float
+    #: :func:`diagnostics`: where the energy is finite, and its balance where the works are carried
+    energy_rel_change: NotRequired[float]
+    energy_balance_residual_J: NotRequired[float]
+    work_dissipated_J: NotRequired[float]
+
+
 @dataclass(frozen=True, eq=False)
 class TimeDomainRun(Result):
     """A finished run: output times (s), output columns (SI), solver statistics, the system."""
+
+    json_type = TimeDomainRunDict  #: the TypedDict of ``to_dict()`` (its JSON Schema)
 
     t: np.ndarray
     columns: dict
@@ -156,6 +211,21 @@ def default_output_step(body) -> float:
     return 2 * math.pi / body.omega / OUTPUT_STEPS_PER_ROTATION
 
 
+def _integrate_inputs(body, rheology, core: bool | None):
+    """(body, rheology, core) of :func:`integrate`'s first argument, a Body or a LibrationModel."""
+    parts = model_body_and_rheology(body)
+    if parts is None:
+        require_body(body)
+        if rheology is not None:
+            require_rheology(rheology)
+        return body, rheology, True if core is None else core
+    if rheology is not None:
+        raise ParameterError("integrate(model): the rheology is the model's; give a body to choose one")
+    if core is not None and core != body.core:
+        raise ParameterError(f"integrate(model): core = {core} contradicts the model's core = {body.core}")
+    return parts[0], parts[1], body.core
+
+
 def integrate(
     body,
     *,
@@ -168,7 +238,7 @@ def integrate(
     prestress: str = "equilibrium",
     start="guiding",
     output_step: float | None = None,
-    core: bool = True,
+    core: bool | None = None,
     stages: int = 5,
     energy: bool = False,
     max_output_bytes: int = MAX_OUTPUT_BYTES,
@@ -178,7 +248,9 @@ def integrate(
 
     Parameters
     ----------
-    body : Body
+    body : Body, or a :class:`~freqlib.linear.model.LibrationModel`: its body, its (exact)
+        rheology -- rigid for a rigid-mantle model -- and its core flag (then ``rheology`` is not
+        given and ``core`` is the model's or not given)
     years : float, > 0 (Julian years)
     rheology : rheology model (default the body's); tilt : core cavity tilt about e1 (rad)
     rtol, atol : tolerances (atol defaults to rtol; see the module docstring)
@@ -192,9 +264,7 @@ def integrate(
     energy : carry the dissipated work and the work of the tide (energy balance)
     progress : callback progress(n) receiving 100 units over the run
     """
-    require_body(body)
-    if rheology is not None:
-        require_rheology(rheology)
+    body, rheology, core = _integrate_inputs(body, rheology, core)
     years = check_positive("years", years)
     rtol = check_positive("rtol", rtol)
     if not rtol < 1e-2:
