@@ -146,13 +146,13 @@ def figure_subject(body, rheology=None, rigid: bool = False) -> str:
 def parameter_unit(body: str, param: str, sets: tuple[str, ...] = ()) -> str | None:
     """The unit of a swept parameter: of a body-level name, or of the table entry SECTION.KEY
     (the unit ``--from``/``--to`` are given in); None if the table has no such entry."""
-    from freqlib.inference.sensitivities import table_entries
+    from freqlib.catalogue.entries import table_entries
     from freqlib.plotting.labels import PARAMETER_UNITS
 
     if param in PARAMETER_UNITS:
         return PARAMETER_UNITS[param]
-    entry = table_entries(body, parse_sets(sets)).get(param)
-    return None if entry is None else entry[1]
+    entry = table_entries(body).get(param)  # the table's unit (an override keeps the entry's unit)
+    return None if entry is None else entry.unit
 
 
 def one_line(text) -> str:
