@@ -86,11 +86,19 @@ def test_calibrate_save_is_atomic(tmp_path):
     assert not target.parent.exists()
 
 
+def _default_sigint():
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+    signal.pthread_sigmask(signal.SIG_UNBLOCK, [signal.SIGINT])
+
+
 def test_sigint_exits_130_and_leaves_nothing(tmp_path):
     # SIGINT exited 1; the file written atomically is either whole or absent
     out = tmp_path / "run.csv"
     cmd = [sys.executable, "-m", "freqlib", "integrate", "moon", "--years", "2000", "--output", str(out), "--quiet"]
-    p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, cwd=tmp_path)
+    # the child gets SIGINT's default disposition, unblocked: a test run that ignores or blocks
+    # SIGINT (a Dask cluster started earlier in the same pytest process may) must not hand that
+    # on -- a process started with SIGINT ignored rightly keeps ignoring it (POSIX)
+    p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, cwd=tmp_path, preexec_fn=_default_sigint)
     time.sleep(4.0)
     p.send_signal(signal.SIGINT)
     _, err = p.communicate(timeout=60)
